@@ -12,7 +12,9 @@ Description
     bins along x is contiguous), and each particle is tested against its
     own bin and the 13 bins of the forward half of its neighbourhood,
     found by cursors that only move forward: O(N) per call, whatever the
-    mesh.  Brute force tests every pair.  Both return the same sorted list,
+    mesh.  Where there are fewer particles than rows of bins, two scans of
+    key ranges holding those 14 bins (and a few extra particles, tested
+    too) replace the five exact ones.  Brute force tests every pair.  Both return the same sorted list,
     so the collision sequence does not depend on the search.  Buffers are
     kept between calls (no allocation per step once warm).
 
