@@ -528,11 +528,15 @@ def load_study(path: str | Path) -> StudyDefinition:
 
 def run_study_file(path: str | Path, out_dir: str | Path | None = None, jobs: int = 2,
                    vary: Mapping[str, list[Any]] | None = None, set: Mapping[str, Any] | None = None,
-                   metric: str | None = None, reuse: bool = False, say: Say = _quiet) -> StudyResult:
-    """Run a study definition (into ``results/studies/<name>`` by default); ``vary``/``set`` add or replace keys."""
+                   metric: str | None = None, reuse: bool = False, say: Say = _quiet,
+                   baseline: Mapping[str, Any] | None = None) -> StudyResult:
+    """Run a study definition (into ``results/studies/<name>`` by default); ``vary``/``set`` add or replace keys.
+
+    ``baseline`` replaces the file's (needed when ``vary`` drops its values).
+    """
     d = load_study(path)
     return run_study(d.scene, {**d.vary, **(vary or {})}, out_dir or Path("results") / "studies" / d.name, jobs=jobs,
-                     metric=metric or d.metric, set={**d.set, **(set or {})}, baseline=d.baseline, target=d.target,
+                     metric=metric or d.metric, set={**d.set, **(set or {})}, baseline=baseline or d.baseline, target=d.target,
                      name=d.name,
                      title=d.title, description=d.description, reuse=reuse, say=say)
 

@@ -10,6 +10,7 @@ Each experiment is a module with ``NAME``, ``TITLE``, ``SPEC`` and
 ``capture``            11.4  resting separation vs SPEC 3.4, 27 model pairs
 ``microchannel``       11.5  cases 1–8: stability and particle accounting
 ``deposition``         11.6  surface coverage θ(t)
+``studies``            issue 7: dt, mesh and cutoff against accuracy and cost
 =====================  ==========================================================
 
 The quick variant (default; the test suite's) shortens the runs, the full
@@ -48,6 +49,7 @@ EXPERIMENTS: dict[str, str] = {
     "capture": "pycolloid.verify.capture",
     "microchannel": "pycolloid.verify.microchannel",
     "deposition": "pycolloid.verify.deposition",
+    "studies": "pycolloid.verify.studies",
 }
 
 
