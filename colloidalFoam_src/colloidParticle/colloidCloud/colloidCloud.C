@@ -103,7 +103,8 @@ Foam::colloidCloud::colloidCloud
     accounting_(mesh, cloudName),
     deposition_(mesh, cloudName),
     stepCollisions_(0),
-    warnedCourant_(false)
+    warnedCourant_(false),
+    stepCourant_(0)
 {
     if (rhop_ <= 0 || e_ < 0 || e_ > 1 || mu_ < 0 || mu_ > 1)
     {
@@ -182,18 +183,14 @@ void Foam::colloidCloud::findAdsorbedPatches()
 }
 
 
-void Foam::colloidCloud::checkCourant(const scalar dt)
+void Foam::colloidCloud::checkCourant()
 {
     if (warnedCourant_)
     {
         return;
     }
-    scalar Co = 0;
-    for (const colloidParticle& p : *this)
-    {
-        Co = max(Co, mag(p.U())*dt/cbrt(mesh_.V()[p.cell()]));
-    }
-    reduce(Co, maxOp<scalar>());
+    const scalar Co = returnReduce(stepCourant_, maxOp<scalar>());
+    stepCourant_ = 0;
     if (Co > 1)
     {
         warnedCourant_ = true;
@@ -250,7 +247,7 @@ void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
     interpolationCellPoint<vector> UInterp(U);
     colloidParticle::trackingData td(*this, UInterp, g);
     Cloud<colloidParticle>::move(*this, td, dt);
-    checkCourant(dt);
+    checkCourant();
 
     // SPEC 5
     label nCollisions = 0;

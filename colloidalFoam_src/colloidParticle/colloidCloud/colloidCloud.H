@@ -126,6 +126,9 @@ class colloidCloud
         //- Whether the particle Courant number warning was given
         bool warnedCourant_;
 
+        //- Largest particle Courant number noted in this step
+        scalar stepCourant_;
+
 
     // Private Member Functions
 
@@ -140,7 +143,8 @@ class colloidCloud
 
         //- Warn (once) when a particle crossed more than a cell length in
         //  the step: particle Courant number |U| dt / V_cell^(1/3) > 1
-        void checkCourant(const scalar dt);
+        //  (the largest noted by noteCourant, over all processors)
+        void checkCourant();
 
 
 public:
@@ -230,6 +234,14 @@ public:
         // Accounting
 
             void countExited() { accounting_.countExited(); }
+
+            //- A particle crossed several cells in a step: its Courant
+            //  number |U| dt / V_cell^(1/3) (noted only then, so that the
+            //  check costs nothing per particle)
+            void noteCourant(const scalar Co)
+            {
+                stepCourant_ = max(stepCourant_, Co);
+            }
 
             //- A particle of radius a adsorbed on mesh patch patchi
             void countAdsorbed(const label patchi, const scalar a)

@@ -358,6 +358,7 @@ bool Foam::colloidParticle::move
         }
     }
 
+    label facesCrossed = 0;
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {
         scalar f = min(1 - stepFraction(), maxFraction);
@@ -396,6 +397,7 @@ bool Foam::colloidParticle::move
 
         const scalar sfrac = stepFraction();
         const scalar remaining = trackToFace(lambda*displacement, lambda*f);
+        facesCrossed += onInternalFace();
         hitFace(lambda*displacement, cloud, td);
 
         if (!td.keepParticle)
@@ -446,6 +448,12 @@ bool Foam::colloidParticle::move
         {
             collideWithWall(nw, cloud);
         }
+    }
+
+    // Crossing two internal faces in a step takes more than a cell length
+    if (facesCrossed > 1 && td.keepParticle)
+    {
+        cloud.noteCourant(mag(U_)*trackTime/cbrt(cloud.mesh().V()[cell()]));
     }
 
     return td.keepParticle;
