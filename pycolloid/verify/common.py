@@ -204,6 +204,9 @@ class CaseJob:
     name: str
     scene: dict[str, Any]
     case_dir: Path
+    #: Edits the written case before it runs: a solver switch that is not a scene key (a demonstration).
+    #: Its qualified name is part of the case's record, so that a resumed run can tell it apart.
+    patch: Callable[[Path], None] | None = None
 
 
 @dataclass
@@ -232,8 +235,9 @@ SCENE_RECORD = "verify-scene.json"
 WALL_RECORD = "verify-wall-time.json"
 
 
-def _scene_text(scene: Mapping[str, Any]) -> str:
-    return json.dumps(json_safe(scene), sort_keys=True, indent=1)
+def _scene_text(scene: Mapping[str, Any], patch: Callable[[Path], None] | None = None) -> str:
+    text = json.dumps(json_safe(scene), sort_keys=True, indent=1)
+    return text if patch is None else f"{text}\npatch: {patch.__module__}.{patch.__qualname__}\n"
 
 
 def _prepare(job: CaseJob, resume: bool) -> bool:
@@ -248,10 +252,13 @@ def _prepare(job: CaseJob, resume: bool) -> bool:
 
     scene = Scene.from_dict(job.scene, source=f"{job.name} (pycolloid.verify)")
     record = job.case_dir / SCENE_RECORD
-    if resume and record.is_file() and record.read_text(encoding="utf-8") == _scene_text(job.scene):
+    text = _scene_text(job.scene, job.patch)
+    if resume and record.is_file() and record.read_text(encoding="utf-8") == text:
         return True
     write_case(scene, job.case_dir, force=True)
-    record.write_text(_scene_text(job.scene), encoding="utf-8")
+    if job.patch is not None:
+        job.patch(job.case_dir)
+    record.write_text(text, encoding="utf-8")
     (job.case_dir / WALL_RECORD).unlink(missing_ok=True)
     return False
 
