@@ -9,7 +9,8 @@ Each experiment is a module with ``NAME``, ``TITLE``, ``SPEC`` and
 ``drag``               11.3  terminal velocity vs Eq. 6.4, Richardson / GCI
 ``capture``            11.4  resting separation vs SPEC 3.4, 27 model pairs
 ``microchannel``       11.5  cases 1–8: stability and particle accounting
-``deposition``         11.6  surface coverage θ(t)
+``deposition``         11.6  surface coverage θ(t), Brownian motion off and on
+``wall_hydrodynamics`` issue 10: λ⊥, λ∥, f* against h/a; settling, barometric
 ``studies``            issue 7: dt, mesh and cutoff against accuracy and cost
 =====================  ==========================================================
 
@@ -49,6 +50,7 @@ EXPERIMENTS: dict[str, str] = {
     "capture": "pycolloid.verify.capture",
     "microchannel": "pycolloid.verify.microchannel",
     "deposition": "pycolloid.verify.deposition",
+    "wall_hydrodynamics": "pycolloid.verify.wall_hydrodynamics",
     "studies": "pycolloid.verify.studies",
 }
 
