@@ -22,6 +22,7 @@ from pycolloid.verify import EXPERIMENTS, ExperimentResult, experiment, run_expe
 from pycolloid.verify import report as report_module
 from pycolloid.verify.capture import settle_time
 from pycolloid.verify.common import Table, json_safe, run_cases, scene_data
+from pycolloid.verify.deposition import _compare as compare_deposition
 from pycolloid.verify.deposition import linear_fit
 from pycolloid.verify.drag import richardson
 from pycolloid.verify.particle_collision import conservation
@@ -143,6 +144,24 @@ def test_settle_time_and_linear_fit() -> None:
     assert linear_fit(t, np.zeros(5))["r2"] is None
 
 
+def _deposition_run(adsorbed: int, rate: float, injected: list[int]) -> dict:
+    return {"n_adsorbed": {"both": adsorbed}, "fit": {"both": {"rate": rate}}, "injected": injected[-1],
+            "series": {"injected": np.array(injected)}}
+
+
+def test_deposition_comparison_checks() -> None:
+    r = ExperimentResult("deposition", "Deposition", "SPEC 11.6", "quick")
+    compare_deposition(r, _deposition_run(2, 1e-7, [0, 5, 9]), _deposition_run(15, 9e-7, [0, 5, 9]))
+    checks = {c.name: c for c in r.checks}
+    assert checks["Brownian on deposits more than Brownian off"].passed
+    assert checks["same seed, same injection: injected count equal at every time step"].passed
+    assert r.data["comparison"]["ratio_adsorbed"] == 7.5
+    r = ExperimentResult("deposition", "Deposition", "SPEC 11.6", "quick")
+    compare_deposition(r, _deposition_run(3, 1e-7, [0, 5, 9]), _deposition_run(3, 2e-7, [0, 6, 9]))
+    assert not r.passed and {c.name for c in r.failures()} == {
+        "Brownian on deposits more than Brownian off", "same seed, same injection: injected count equal at every time step"}
+
+
 # --------------------------------------------------------------------------
 # Scenes, registry, report
 # --------------------------------------------------------------------------
@@ -157,7 +176,9 @@ def test_scene_data_overrides_and_removes_keys() -> None:
 
 
 def test_registry_names_every_experiment() -> None:
-    assert list(EXPERIMENTS) == ["wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition"]
+    spec11 = ["wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition"]
+    assert list(EXPERIMENTS)[:6] == spec11  # SPEC 11 order, then the issues' experiments
+    assert "wall_hydrodynamics" in EXPERIMENTS
     for name in EXPERIMENTS:
         module = experiment(name)
         assert module.NAME == name and callable(module.run) and module.TITLE and module.SPEC
@@ -276,9 +297,38 @@ def test_quick_suite_acceptance_figures(quick_suite: tuple[Path, dict[str, Exper
     assert sorted(mc) == [f"micro{n}" for n in range(1, 9)]
     for v in mc.values():
         assert v["injected"] + v["initial"] == v["mobile"] + v["adsorbed"] + v["exited"]
+    # Deposition: Brownian motion off and on, same injection; on deposits more (and at a higher fitted rate)
+    dep = exps["deposition"]
+    for run in ("brownian_off", "brownian_on"):
+        v = dep["data"][run]
+        assert v["brownian"] == (run == "brownian_on") and v["time_reached"] == pytest.approx(0.2)
+        assert v["injected"] + v["initial"] == v["mobile"] + v["adsorbed"] + v["exited"]
+        assert v["n_adsorbed"]["both"] == v["adsorbed"] == v["n_adsorbed"]["bottom"] + v["n_adsorbed"]["top"]
+    cmp = dep["data"]["comparison"]
+    assert cmp["adsorbed_on"] > cmp["adsorbed_off"] and cmp["rate_on"] > cmp["rate_off"]
+    assert dep["data"]["brownian_off"]["injected"] == dep["data"]["brownian_on"]["injected"] > 5000
+    checks = {c["name"]: c for c in dep["checks"]}
+    for name in ("Brownian on deposits more than Brownian off",
+                 "same seed, same injection: injected count equal at every time step",
+                 "Brownian off: no lost particle at any time step", "Brownian on: no lost particle at any time step",
+                 "Brownian on: bottom wall: θ(t) never decreases"):
+        assert checks[name]["passed"] and checks[name]["required"], name
+    rates = dep["tables"][0]
+    assert rates["columns"][:7] == ["run", "adsorbed bottom", "adsorbed top", "adsorbed", "θ", "rate [1/s]",
+                                    "R² of the fit"]
+    assert {"injected", "exited"} <= set(rates["columns"])
+    assert [row[0] for row in rates["rows"]] == ["Brownian off", "Brownian on"]
+    # Wall hydrodynamics: the solver's corrections = physics, lambda_perp vs Brenner, settling, barometric
+    wh = {c["name"]: c for c in exps["wall_hydrodynamics"]["checks"]}
+    for sym in ("λ⊥", "λ∥"):
+        assert wh[f"solver {sym} = pycolloid.physics"]["measured"] <= 1e-12
+    assert wh["fast λ⊥ (solver) within 0.5 % of Brenner's (1961) exact series over 1e-3 <= h/a <= 1e3"][
+        "measured"] < 5e-3
+    assert all(c["passed"] for c in wh.values())
     # The report and its figures
     text = (out / "report.md").read_text()
-    for name in ("wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition"):
+    for name in ("wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition",
+                 "wall_hydrodynamics"):
         assert (out / "figures" / f"{name}.png").is_file()
         assert f"figures/{name}.png" in text
     assert "Table 7.1" in text and "Table 7.2" in text and "GCI_fine" in text
