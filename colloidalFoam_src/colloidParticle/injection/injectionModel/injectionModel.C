@@ -1,6 +1,8 @@
 #include "injectionModel.H"
 #include "colloidCloud.H"
 #include "ListOps.H"
+#include "volFields.H"
+#include "interpolationCellPoint.H"
 
 namespace Foam
 {
@@ -13,6 +15,21 @@ namespace
 {
     //- Draws of a position before the box is declared outside the mesh
     const Foam::label maxPositionRounds = 1000;
+
+    //- cellPoint interpolation that shows its point values (the bound of
+    //  the flux-weighted acceptance)
+    class speedInterpolation
+    :
+        public Foam::interpolationCellPoint<Foam::vector>
+    {
+    public:
+        using Foam::interpolationCellPoint<Foam::vector>::interpolationCellPoint;
+
+        const Foam::pointVectorField& pointValues() const
+        {
+            return psip_;
+        }
+    };
 
     void refuse
     (
@@ -44,7 +61,10 @@ Foam::injectionModel::injectionModel
     velocityMean_(Zero),
     velocityVariance_(0),
     diameterMean_(0),
-    diameterVariance_(0)
+    diameterVariance_(0),
+    fluxWeighted_(false),
+    boxCells_(),
+    boxCellsFound_(false)
 {
     if (!readKeys)
     {
@@ -59,6 +79,7 @@ Foam::injectionModel::injectionModel
     velocityVariance_ = dict.get<scalar>("velocityVariance");
     diameterMean_ = dict.get<scalar>("diameterMean");
     diameterVariance_ = dict.get<scalar>("diameterVariance");
+    fluxWeighted_ = dict.getOrDefault<bool>("fluxWeighted", false);
 
     if (end_ < start_)
     {
@@ -148,6 +169,42 @@ Foam::label Foam::injectionModel::samplePoisson
 }
 
 
+const Foam::labelList& Foam::injectionModel::boxCells
+(
+    const polyMesh& mesh
+) const
+{
+    if (!boxCellsFound_)
+    {
+        const pointField& points = mesh.points();
+        const labelListList& cellPoints = mesh.cellPoints();
+        DynamicList<label> found;
+        forAll(cellPoints, celli)
+        {
+            point lo(point::uniform(GREAT));
+            point hi(point::uniform(-GREAT));
+            for (const label pointi : cellPoints[celli])
+            {
+                lo = min(lo, points[pointi]);
+                hi = max(hi, points[pointi]);
+            }
+            bool meets = true;
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                meets = meets && lo[i] <= boxMax_[i] && hi[i] >= boxMin_[i];
+            }
+            if (meets)
+            {
+                found.append(celli);
+            }
+        }
+        boxCells_.transfer(found);
+        boxCellsFound_ = true;
+    }
+    return boxCells_;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::injectionModel::inject
@@ -190,8 +247,39 @@ Foam::label Foam::injectionModel::inject
         }
     }
 
-    // Positions: every processor draws the same points; the processor whose
-    // cell holds a point adds it (the highest one if several do)
+    // Flux weighting: the fluid speed where the particles see it, and its
+    // largest value in the cells that meet the box (the cellPoint
+    // interpolant lies between a cell's centre and point values)
+    autoPtr<speedInterpolation> speed;
+    scalar speedMax = 0;
+    if (fluxWeighted_)
+    {
+        const volVectorField& Uf = mesh.lookupObject<volVectorField>("U");
+        speed.reset(new speedInterpolation(Uf));
+        const pointVectorField& Up = speed->pointValues();
+        const labelListList& cellPoints = mesh.cellPoints();
+        for (const label celli : boxCells(mesh))
+        {
+            speedMax = max(speedMax, mag(Uf[celli]));
+            for (const label pointi : cellPoints[celli])
+            {
+                speedMax = max(speedMax, mag(Up[pointi]));
+            }
+        }
+        reduce(speedMax, maxOp<scalar>());
+        if (!(speedMax > 0))
+        {
+            FatalErrorInFunction
+                << "injection box " << boxMin_ << " " << boxMax_
+                << ": fluxWeighted, but the fluid is at rest in the box"
+                << " (|U| = 0 in every cell that meets it)"
+                << exit(FatalError);
+        }
+    }
+
+    // Positions: every processor draws the same points (and, flux-weighted,
+    // the same acceptance numbers); the processor whose cell holds a point
+    // (and accepts it) adds it (the highest one if several do)
     pointField x(n);
     labelList cells(n, -1);
     labelList owner(n, -1);
@@ -204,8 +292,11 @@ Foam::label Foam::injectionModel::inject
             FatalErrorInFunction
                 << "injection box " << boxMin_ << " " << boxMax_
                 << ": " << todo.size() << " of " << n << " positions still"
-                << " outside the mesh after " << maxPositionRounds
-                << " draws; does the box overlap the mesh?"
+                << " outside the mesh"
+                << (fluxWeighted_ ? " (or rejected by the flux weighting)" : "")
+                << " after " << maxPositionRounds
+                << " draws; does the box overlap the mesh"
+                << (fluxWeighted_ ? ", and does the fluid move there?" : "?")
                 << exit(FatalError);
         }
 
@@ -214,8 +305,17 @@ Foam::label Foam::injectionModel::inject
         {
             const label i = todo[k];
             x[i] = rnd.position<vector>(boxMin_, boxMax_);
+            const scalar accept =
+                fluxWeighted_ ? rnd.sample01<scalar>()*speedMax : 0;
             cells[i] = mesh.findCell(x[i]);
-            if (cells[i] >= 0)
+            if
+            (
+                cells[i] >= 0
+             && (
+                    !fluxWeighted_
+                 || accept < mag(speed->interpolate(x[i], cells[i]))
+                )
+            )
             {
                 found[k] = Pstream::myProcNo();
             }

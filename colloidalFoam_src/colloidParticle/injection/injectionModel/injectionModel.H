@@ -13,7 +13,15 @@ Description
       - diameter     diameterMean + sqrt(diameterVariance)*N(0,1), redrawn
                      while <= 0 (a normal truncated at 0)
       - position     uniform in the box [boxMin, boxMax], redrawn while
-                     outside the mesh
+                     outside the mesh; with `fluxWeighted true` (optional,
+                     default false) its density is proportional to the
+                     fluid speed |U| there, interpolated as the particles
+                     see it (cellPoint): drawn uniformly and accepted with
+                     probability |U|/Umax, Umax the largest cell or point
+                     value of U in the cells that meet the box.  A box thin
+                     along the flow is then a plane source of the flux a
+                     uniform concentration carries, n |U| (a uniform box
+                     gives n proportional to 1/|U| downstream)
 
     Every processor draws the same numbers (the generator is seeded without
     the processor number) and only the processor whose cell holds a point
@@ -31,6 +39,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "point.H"
+#include "labelList.H"
 #include "vector.H"
 #include "Random.H"
 #include "runTimeSelectionTables.H"
@@ -40,6 +49,7 @@ namespace Foam
 {
 
 class colloidCloud;
+class polyMesh;
 
 class injectionModel
 {
@@ -63,6 +73,14 @@ protected:
         scalar diameterMean_;
         scalar diameterVariance_;
 
+        //- Position density proportional to the fluid speed (default false)
+        bool fluxWeighted_;
+
+        //- The cells that meet the box (found at the first flux-weighted
+        //  injection; the mesh does not change)
+        mutable labelList boxCells_;
+        mutable bool boxCellsFound_;
+
 
     // Protected Member Functions
 
@@ -73,6 +91,9 @@ protected:
         //- A Poisson(lambda) sample (Knuth's product of uniforms, in chunks
         //  of lambda <= 20; a sum of Poisson samples is Poisson)
         static label samplePoisson(const scalar lambda, Random& rnd);
+
+        //- The cells of mesh whose bounding box meets the injection box
+        const labelList& boxCells(const polyMesh& mesh) const;
 
 
 public:
