@@ -1347,6 +1347,73 @@ def resting_separation(
     return w.outermost_stable_root(particle_weight(radius, rho_p, rho, g))
 
 
+class _Pair(_Wall):
+    """Uncut DLVO sphere-sphere force/energy of two spheres (SPEC 3.3), for root finding."""
+
+    def __init__(self, vdw: str, edl: str, a1: float, a2: float, **kw: float | None) -> None:
+        super().__init__(vdw, edl, reduced_radius(a1, a2), **kw)  # type: ignore[arg-type]
+        _model("vdw", vdw, VDW_SPHERE_SPHERE_MODELS)
+        self.a1, self.a2 = float(a1), float(a2)
+        k = self.kw
+        self.vdw_args = (k["hamaker"], k["wavelength"])
+        self.edl_args = (k["concentration"], k["zeta_p"], k["zeta_w"], k["valence"], k["T"], k["eps_r"])
+
+    def force(self, h: ArrayLike) -> Floats:
+        return _out(np.asarray(vdw_force_sphere_sphere(self.vdw, h, self.a1, self.a2, *self.vdw_args))
+                    + np.asarray(edl_force_sphere_sphere(self.edl, h, self.a1, self.a2, *self.edl_args)))
+
+    def energy(self, h: ArrayLike) -> Floats:
+        return _out(np.asarray(vdw_energy_sphere_sphere(self.vdw, h, self.a1, self.a2, *self.vdw_args))
+                    + np.asarray(edl_energy_sphere_sphere(self.edl, h, self.a1, self.a2, *self.edl_args)))
+
+
+def pair_resting_separation(
+    vdw: str = "Gregory",
+    edl: str = "LSA",
+    a1: float = RADIUS_DEFAULT,
+    a2: float = RADIUS_DEFAULT,
+    *,
+    hamaker: float = HAMAKER_DEFAULT,
+    wavelength: float = WAVELENGTH_DEFAULT,
+    concentration: float = CONCENTRATION_DEFAULT,
+    zeta_1: float | None = None,
+    zeta_2: float | None = None,
+    valence: float = VALENCE_DEFAULT,
+    T: float = T_DEFAULT,
+    eps_r: float = EPS_R_DEFAULT,
+) -> float | None:
+    """Resting separation h* [m] of two spheres under their mutual DLVO force alone (SPEC 3.3, 9).
+
+    The outermost root of F_vdw_ss(h) + F_edl_ss(h) = 0 beyond the energy
+    barrier where the force falls through zero (the secondary minimum of the
+    pair energy), with the sphere-sphere forms of vdw_force_sphere_sphere and
+    edl_force_sphere_sphere (reduced radius a1 a2/(a1 + a2)), solved with
+    brentq to full double precision. None without a barrier or a minimum
+    beyond it. Zeta potentials left as None are the particle's of the SPEC 10
+    table for the concentration (identical particles, as the solver's
+    particle-particle force). Czarnecki has no sphere-sphere form: PycolloidError.
+    """
+    if zeta_1 is None or zeta_2 is None:
+        zp = zeta_potentials(concentration)[0]
+        zeta_1 = zp if zeta_1 is None else zeta_1
+        zeta_2 = zp if zeta_2 is None else zeta_2
+    pair = _Pair(
+        vdw,
+        edl,
+        a1,
+        a2,
+        hamaker=hamaker,
+        wavelength=wavelength,
+        concentration=concentration,
+        zeta_p=zeta_1,
+        zeta_w=zeta_2,
+        valence=valence,
+        T=T,
+        eps_r=eps_r,
+    )
+    return pair.outermost_stable_root(0.0)
+
+
 # --- deposition in channel flow: the Leveque solution (issue 9, item 4) ---------------
 
 #: 1/(9^(1/3) Gamma(4/3)) = 0.5384: j = LEVEQUE_CONSTANT n_inf D^(2/3) gamma^(1/3) x^(-1/3).

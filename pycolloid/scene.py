@@ -205,6 +205,7 @@ class Physics:
     wall_hydrodynamics: str = "none"  # hindered drag and diffusion near walls (issue 10)
     wall_hydrodynamics_cutoff: float = 100.0  # corrections for h/a below this
     hydrophobic: str = "none"  # hydrophobic force model (SPEC 9)
+    particle_particle: bool = False  # colloidal forces between particles too (SPEC 3.3, 9)
 
     @property
     def colloidal_on(self) -> bool:
@@ -686,7 +687,7 @@ def _walls(sec: _Section | None) -> Walls | None:
 
 
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
-                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic")
+                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle")
 
 
 def _physics(sec: _Section | None) -> Physics | None:
@@ -704,8 +705,21 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.choice("wall_hydrodynamics", WALL_HYDRODYNAMICS_MODELS, "none"),
         sec.number("wall_hydrodynamics_cutoff", 100.0, POSITIVE, "h/a"),
         sec.choice("hydrophobic", HYDROPHOBIC_MODELS, "none"),
+        sec.boolean("particle_particle", False),
     )
-    return None if None in values else Physics(*values)  # type: ignore[arg-type]
+    if None in values:
+        return None
+    physics = Physics(*values)  # type: ignore[arg-type]
+    if physics.particle_particle and physics.van_der_waals == "Czarnecki":
+        sec.problems.add(sec.key("particle_particle"), True,
+                         'not with van_der_waals = "Czarnecki" (a sphere-half-space form with no sphere-sphere one)',
+                         'van_der_waals = "none" | "Gregory" | "SchenkelKitchener", or particle_particle = false')
+        return None
+    if physics.particle_particle and not physics.colloidal_on:
+        sec.problems.add(sec.key("particle_particle"), True, "no colloidal force model is on",
+                         "a van_der_waals, double_layer or hydrophobic model, or particle_particle = false")
+        return None
+    return physics
 
 
 COLLOIDAL_KEYS = ("hamaker", "wavelength", "concentration", "valence", "T", "eps_r",

@@ -355,3 +355,35 @@ def test_force_figures_are_written(tmp_path: Path) -> None:
     for path in paths:
         assert path.is_file() and path.suffix == ".png"
         assert float(np.var(mpimg.imread(path))) > 0.0
+
+
+# --- two spheres under their mutual DLVO force (SPEC 3.3, issue 9 item 2) -------------------
+
+
+@pytest.mark.parametrize("concentration", [0.01, 0.001])
+@pytest.mark.parametrize("vdw", ["Gregory", "SchenkelKitchener"])
+@pytest.mark.parametrize("edl", ["constantCharge", "constantPotential", "LSA"])
+def test_pair_resting_separation_is_the_secondary_minimum_of_the_pair(vdw: str, edl: str, concentration: float) -> None:
+    h = p.pair_resting_separation(vdw, edl, concentration=concentration)
+    assert h is not None and 5e-9 < h < 2e-7
+    zp, _ = p.zeta_potentials(concentration)
+
+    def force(x: float) -> float:
+        return float(p.vdw_force_sphere_sphere(vdw, x, A_P, A_P)
+                     + p.edl_force_sphere_sphere(edl, x, A_P, A_P, concentration, zp, zp))
+
+    # A root to full double precision, repulsive inside, attractive outside (stable)
+    assert force(h * (1 - 1e-13)) > 0 > force(h * (1 + 1e-13))
+    # The secondary minimum of the pair energy: below zero, beyond a barrier
+    energy = p.vdw_energy_sphere_sphere(vdw, h, A_P, A_P) + p.edl_energy_sphere_sphere(
+        edl, h, A_P, A_P, concentration, zp, zp)
+    assert energy < 0
+    assert max(force(x) for x in np.geomspace(1e-10, h, 200)[:-1]) > 0
+    # Derjaguin forms scale with the reduced radius: the root does not depend on the radii
+    assert p.pair_resting_separation(vdw, edl, A_P, 3 * A_P, concentration=concentration) == pytest.approx(h, rel=1e-12)
+
+
+def test_pair_resting_separation_none_at_high_ionic_strength_and_no_czarnecki() -> None:
+    assert p.pair_resting_separation("Gregory", "LSA", concentration=0.1) is None
+    with pytest.raises(PycolloidError, match="Czarnecki"):
+        p.pair_resting_separation("Czarnecki", "LSA")

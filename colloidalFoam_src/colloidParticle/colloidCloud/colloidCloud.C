@@ -95,6 +95,7 @@ Foam::colloidCloud::colloidCloud
     (
         collisionModel::New(optionalDict(particleProperties_, "collision"), mesh)
     ),
+    forceNeighbours_(mesh),
     injection_
     (
         injectionModel::New(optionalDict(particleProperties_, "injection"))
@@ -205,6 +206,49 @@ void Foam::colloidCloud::checkCourant()
 }
 
 
+void Foam::colloidCloud::pairForces()
+{
+    // SPEC 3.3: the pairs within the cutoff, h < cutoff*(d_i + d_j)/2, are
+    // those that overlap once every diameter is inflated by 1 + cutoff
+    pairNeighbours& nb = forceNeighbours_;
+    nb.gather(*this, false, colloidal_.cutoffDiameters(), false);
+
+    for (colloidParticle& p : *this)
+    {
+        p.Fp() = Zero;
+    }
+
+    for (const labelPair& ij : nb.pairs())
+    {
+        const label i = ij.first();
+        const label j = ij.second();
+        const vector r = nb.x(i) - nb.x(j);
+        const scalar dist = mag(r);
+        const scalar ai = 0.5*nb.d(i);
+        const scalar aj = 0.5*nb.d(j);
+
+        // Sphere-sphere forms, reduced radius ai aj/(ai + aj), clipped to the
+        // force limit (SPEC 3.3, Algorithm 4); positive repulsive, on i along
+        // -e_ij = (x_i - x_j)/|x_i - x_j|, equal and opposite on j.  A cross
+        // pair: each processor applies it to its own particle.
+        const scalar F = colloidal_.forceSphereSphere(dist - ai - aj, ai, aj);
+        if (F == 0)
+        {
+            continue;
+        }
+        const vector Fi = (F/dist)*r;
+        if (nb.isLocal(i) && !nb.local(i).adsorbed())
+        {
+            nb.local(i).Fp() += Fi;
+        }
+        if (nb.isLocal(j) && !nb.local(j).adsorbed())
+        {
+            nb.local(j).Fp() -= Fi;
+        }
+    }
+}
+
+
 bool Foam::colloidCloud::needsWallDistance() const
 {
     return colloidal_.active() || adsorption_ || hydrodynamics_->active();
@@ -244,6 +288,13 @@ void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
     {
         coupling_.reset();
     }
+
+    // SPEC 3.3: the other particles' colloidal forces, held over the step
+    if (colloidal_.particleParticle())
+    {
+        pairForces();
+    }
+
     interpolationCellPoint<vector> UInterp(U);
     colloidParticle::trackingData td(*this, UInterp, g);
     Cloud<colloidParticle>::move(*this, td, dt);

@@ -7,11 +7,21 @@ Description
     (docs/particleProperties.md), holds the run-time selected colloidal
     force, collision and injection models, Brownian motion, the wall
     hydrodynamics model, the wall search and the two-way coupling source.
-    Each time step (move()): inject (SPEC 7), track with drag (hindered near
-    walls, issue 10), gravity, DLVO and Brownian forces, wall collisions and
-    adsorption (SPEC 2-4, 8, 9), sub-stepped near walls (issue 7), collide
-    particle pairs (SPEC 5), then count deposition and check the particle
-    accounting (issue 7).
+    Each time step (move()): inject (SPEC 7), find the particle-particle
+    colloidal forces when on (SPEC 3.3, pairForces()), track with drag
+    (hindered near walls, issue 10), gravity, DLVO and Brownian forces, wall
+    collisions and adsorption (SPEC 2-4, 8, 9), sub-stepped near walls
+    (issue 7), collide particle pairs (SPEC 5), then count deposition and
+    check the particle accounting (issue 7).
+
+    Particle-particle forces (`colloidal { particleParticle true; }`): the
+    sphere-sphere DLVO (and hydrophobic) forces of every pair within the
+    cutoff, h < cutoff*(d_i + d_j)/2, from the positions at the start of
+    the step, held over the step as an explicit force of each mobile
+    particle (as the thesis's wall force: dt must stay well below
+    3 pi mu d/|dF/dh| at the pair's well).  Adsorbed
+    particles exert them but do not move.  In parallel the pairs straddling
+    processor boundaries are included (pairNeighbours).
 
     Random numbers: each step and purpose (injection, collisions) gets an
     OpenFOAM Random seeded from a hash of the case's `seed`, the time-step
@@ -42,6 +52,7 @@ SourceFiles
 #include "depositionTable.H"
 #include "brownianMotion.H"
 #include "wallHydrodynamicsModel.H"
+#include "pairNeighbours.H"
 
 namespace Foam
 {
@@ -108,6 +119,9 @@ class colloidCloud
         //- Particle-particle collisions (SPEC 5)
         autoPtr<collisionModel> collision_;
 
+        //- The pairs of the particle-particle forces (SPEC 3.3)
+        pairNeighbours forceNeighbours_;
+
         //- Injection (SPEC 7)
         autoPtr<injectionModel> injection_;
 
@@ -140,6 +154,10 @@ class colloidCloud
 
         //- Patch of the nearest wall of adsorbed particles read without one
         void findAdsorbedPatches();
+
+        //- Set every particle's particle-particle colloidal force Fp
+        //  (SPEC 3.3) from the current positions
+        void pairForces();
 
         //- Warn (once) when a particle crossed more than a cell length in
         //  the step: particle Courant number |U| dt / V_cell^(1/3) > 1

@@ -108,10 +108,12 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
         DcUc = Dc*(lambda.perp*Ucn + lambda.shear*(Uc - Ucn));
     }
 
-    // Eq. 4.7: explicit forces ("Su") in the numerator, drag implicit
-    // ("Sp"): Dt in every direction, Dn (and the colloidal Sp) normal.
-    // A Brownian kick being spent is held apart (Ub_, brownianKick).
-    const vector Su = U_ + dt*(DcUc + (1 - rho/rhop)*g + Fc_/m);
+    // Eq. 4.7: explicit forces ("Su") in the numerator -- gravity, the
+    // wall's and the other particles' colloidal forces (SPEC 3, 3.3) --,
+    // drag implicit ("Sp"): Dt in every direction, Dn (and the colloidal
+    // Sp) normal.  A Brownian kick being spent is held apart (Ub_,
+    // brownianKick).
+    const vector Su = U_ + dt*(DcUc + (1 - rho/rhop)*g + (Fc_ + Fp_)/m);
     U_ = Su/(1 + dt*Dt);
 
     // Issue 7: where the force falls with h (dF/dh < 0, a restoring force)

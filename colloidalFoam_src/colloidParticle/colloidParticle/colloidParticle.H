@@ -5,8 +5,9 @@ Class
 Description
     A solid colloidal sphere tracked through an incompressible flow
     (after OpenFOAM's solidParticle).  Forces: Schiller-Naumann drag,
-    net gravity (weight minus buoyancy) and the colloidal (DLVO) force of
-    the nearest wall (SPEC 2-3), combined in the drag-implicit update of
+    net gravity (weight minus buoyancy), the colloidal (DLVO) force of
+    the nearest wall (SPEC 2-3) and, when on, of the other particles (SPEC
+    3.3, set by the cloud each step), combined in the drag-implicit update of
     Eq. 4.7; with two-way coupling the drag momentum is returned to the
     fluid cell (SPEC 6).  Wall collisions happen when the particle surface reaches a
     wall (SPEC 4, Eqs. 4.46 and 4.48).  An adsorbed particle (SPEC 8)
@@ -54,6 +55,10 @@ class colloidParticle
 
         //- Colloidal force at the end of the last step [N]
         vector Fc_;
+
+        //- Colloidal force of the other particles [N] (SPEC 3.3), from the
+        //  positions at the start of the step, held over the step
+        vector Fp_;
 
         //- Brownian kick being spent over its sub-step [m/s], what remains
         //  of it after that sub-step, and the step fraction where the
@@ -249,6 +254,8 @@ public:
             inline vector& U();
             inline scalar h() const;
             inline const vector& Fc() const;
+            inline const vector& Fp() const;
+            inline vector& Fp();
             inline bool adsorbed() const;
             inline label adsorbedPatch() const;
             inline label& adsorbedPatch();

@@ -38,6 +38,7 @@ inline Foam::colloidParticle::colloidParticle
     U_(U),
     h_(GREAT),
     Fc_(Zero),
+    Fp_(Zero),
     Ub_(Zero),
     UbAfter_(Zero),
     kickEnd_(0),
@@ -80,6 +81,18 @@ inline Foam::scalar Foam::colloidParticle::h() const
 inline const Foam::vector& Foam::colloidParticle::Fc() const
 {
     return Fc_;
+}
+
+
+inline const Foam::vector& Foam::colloidParticle::Fp() const
+{
+    return Fp_;
+}
+
+
+inline Foam::vector& Foam::colloidParticle::Fp()
+{
+    return Fp_;
 }
 
 

@@ -22,6 +22,7 @@ Foam::colloidParticle::colloidParticle
     U_(Zero),
     h_(GREAT),
     Fc_(Zero),
+    Fp_(Zero),
     Ub_(Zero),
     UbAfter_(Zero),
     kickEnd_(0),
@@ -33,7 +34,7 @@ Foam::colloidParticle::colloidParticle
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> d_ >> U_ >> h_ >> Fc_ >> Ub_ >> UbAfter_ >> kickEnd_
+            is  >> d_ >> U_ >> h_ >> Fc_ >> Fp_ >> Ub_ >> UbAfter_ >> kickEnd_
                 >> adsorbed_ >> adsorbedPatch_ >> subStep_;
         }
         else
@@ -96,6 +97,7 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
     IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
     IOField<scalar> h(c.fieldIOobject("h", IOobject::NO_READ), np);
     IOField<vector> Fc(c.fieldIOobject("Fc", IOobject::NO_READ), np);
+    IOField<vector> Fp(c.fieldIOobject("Fp", IOobject::NO_READ), np);
     IOField<label> adsorbed
     (
         c.fieldIOobject("adsorbed", IOobject::NO_READ),
@@ -112,6 +114,9 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
     const colloidCloud* cloud = dynamic_cast<const colloidCloud*>(&c);
     const bool exactH = cloud && cloud->needsWallDistance();
 
+    // The particle-particle force of the last step, when on (SPEC 3.3)
+    const bool writeFp = cloud && cloud->colloidal().particleParticle();
+
     label i = 0;
     for (const colloidParticle& p : c)
     {
@@ -124,6 +129,7 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
               - p.radius();
         }
         Fc[i] = p.Fc_;
+        Fp[i] = p.Fp_;
         adsorbed[i] = p.adsorbed_;
         adsorbedPatch[i] = p.adsorbedPatch_;
         ++i;
@@ -134,6 +140,10 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
     U.write(valid);
     h.write(valid);
     Fc.write(valid);
+    if (writeFp)
+    {
+        Fp.write(valid);
+    }
     adsorbed.write(valid);
     adsorbedPatch.write(valid);
 }
@@ -148,6 +158,7 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const colloidParticle& p)
             << token::SPACE << p.U_
             << token::SPACE << p.h_
             << token::SPACE << p.Fc_
+            << token::SPACE << p.Fp_
             << token::SPACE << p.Ub_
             << token::SPACE << p.UbAfter_
             << token::SPACE << p.kickEnd_

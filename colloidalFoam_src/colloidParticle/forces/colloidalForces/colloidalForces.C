@@ -18,6 +18,7 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
             dict.found("forceLimit") ? 0 : defaultMinSeparation
         )
     ),
+    particleParticle_(dict.getOrDefault<bool>("particleParticle", false)),
     decayLength_(GREAT)
 {
     if
@@ -31,6 +32,17 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
             << " minSeparation >= 0 [m]; got cutoff " << cutoffDiameters_
             << ", forceLimit " << forceLimit_
             << ", minSeparation " << minSeparation_ << exit(FatalIOError);
+    }
+
+    if (particleParticle_ && !vanDerWaals_->hasSphereSphere())
+    {
+        FatalIOErrorInFunction(dict)
+            << "particleParticle true needs the sphere-sphere form of the"
+            << " Van der Waals force (SPEC 3.3), but vanDerWaals "
+            << vanDerWaals_->type() << " (Eq. 4.26) is a sphere-half-space"
+            << " result with none.  With particleParticle true use"
+            << " vanDerWaals none, Gregory or SchenkelKitchener (or set"
+            << " particleParticle false)" << exit(FatalIOError);
     }
 
     if (doubleLayer_->active())
@@ -51,6 +63,26 @@ Foam::scalar Foam::colloidalForces::force(const scalar h, const scalar a) const
     const scalar F =
         vanDerWaals_->force(hf, a) + doubleLayer_->force(hf, a)
       + hydrophobic_->force(hf, a);
+    return sign(F)*min(mag(F), forceLimit_);
+}
+
+
+Foam::scalar Foam::colloidalForces::forceSphereSphere
+(
+    const scalar h,
+    const scalar a1,
+    const scalar a2
+) const
+{
+    if (h <= 0 || h >= cutoffDiameters_*(a1 + a2))
+    {
+        return 0;
+    }
+    const scalar hf = max(h, minSeparation_);
+    const scalar F =
+        vanDerWaals_->forceSphereSphere(hf, a1, a2)
+      + doubleLayer_->forceSphereSphere(hf, a1, a2)
+      + hydrophobic_->forceSphereSphere(hf, a1, a2);
     return sign(F)*min(mag(F), forceLimit_);
 }
 

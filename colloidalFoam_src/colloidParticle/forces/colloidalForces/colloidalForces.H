@@ -22,9 +22,14 @@ Description
     given the clip alone applies (and the floor too if minSeparation is
     given).
 
+    Particle-particle forces (SPEC 3.3, 9; `particleParticle true`, default
+    false): the models' sphere-sphere forms, reduced radius a1 a2/(a1 + a2),
+    with the same floor and clip, for 0 < h < cutoff*(d1 + d2)/2.  Czarnecki
+    has no sphere-sphere form: refused at construction.
+
     Keys: vanDerWaals, doubleLayer, hydrophobic (default none), cutoff [diameters]
     (default 10), forceLimit [N] (default: see above), minSeparation [m],
-    and the models' keys.
+    particleParticle (default false), and the models' keys.
 
 SourceFiles
     colloidalForces.C
@@ -58,6 +63,9 @@ class colloidalForces
         //- Below this separation [m] the force keeps its value at it
         //  (0: no floor)
         const scalar minSeparation_;
+
+        //- Particle-particle forces on (SPEC 3.3)
+        const bool particleParticle_;
 
         //- Shortest decay length of the models [m]: the Debye length of
         //  the double layer, the hydrophobic decay lengths (GREAT when no
@@ -110,6 +118,23 @@ public:
         //  held at its hMin value below hMin, clipped to the force limit
         //  (SPEC 3, Algorithm 4)
         scalar force(const scalar h, const scalar a) const;
+
+        //- Whether particles exert colloidal forces on each other
+        bool particleParticle() const
+        {
+            return particleParticle_ && active();
+        }
+
+        //- Sphere-sphere force magnitude (positive repulsive) between
+        //  spheres of radii a1, a2 at separation h: the models'
+        //  sphere-sphere forms (reduced radius, SPEC 3.3), zero outside
+        //  0 < h < cutoff*(a1 + a2), floored and clipped as force()
+        scalar forceSphereSphere
+        (
+            const scalar h,
+            const scalar a1,
+            const scalar a2
+        ) const;
 
         //- dF/dh [N/m] of force(), central difference over +-1e-4 h (the
         //  sub-step control and the implicit part of the update need only

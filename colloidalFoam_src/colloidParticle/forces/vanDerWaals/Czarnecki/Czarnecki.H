@@ -68,6 +68,8 @@ public:
         //- Sphere-half-space energy [J], Eq. 4.26
         scalar energy(const scalar h, const scalar a) const override;
 
+        bool hasSphereSphere() const override { return false; }
+
         //- No sphere-sphere form: FatalError naming the usable models
         scalar forceSphereSphere
         (

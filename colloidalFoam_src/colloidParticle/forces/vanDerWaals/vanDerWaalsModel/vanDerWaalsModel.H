@@ -61,6 +61,9 @@ public:
         //- Sphere-plate interaction energy [J]
         virtual scalar energy(const scalar h, const scalar a) const = 0;
 
+        //- False for a model with no sphere-sphere form (Czarnecki)
+        virtual bool hasSphereSphere() const { return true; }
+
         //- Sphere-sphere force [N] for radii a1, a2 (SPEC 3.3)
         virtual scalar forceSphereSphere
         (

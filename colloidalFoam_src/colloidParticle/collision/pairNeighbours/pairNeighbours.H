@@ -1,0 +1,146 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::pairNeighbours
+
+Description
+    The particles a pair computation sees, and their pairs: hard-sphere
+    collisions (SPEC 5) and particle-particle colloidal forces (SPEC 3.3).
+
+    gather() takes this processor's particles (all, or the mobile ones
+    only) with their centres, diameters, velocities and global ids
+    (origProc, origId).  In a parallel run (issue 8 item 2) every processor
+    then sends every other one copies of its particles inside that
+    processor's mesh bounding box grown by the pair reach (the largest
+    search diameter of any processor), so a pair straddling a processor
+    boundary is seen by both processors.  The pairs are local x (local +
+    received), found by collisionPairs on search diameters (1 + inflate) d
+    (centres closer than (1 + inflate)(d_i + d_j)/2), each ordered by
+    global id, id(i) < id(j), and sorted by (id(i), id(j)): the same order
+    on every processor and in a serial run, whatever the particle order.
+
+    For a cross pair both processors compute the same result from the same
+    data and each applies it to its own particle only (see hardSphere and
+    colloidCloud::pairForces).
+
+    Limitations: positions are not mapped across cyclic patches (two
+    particles near opposite sides of a cyclic pair are not paired); the
+    bounding-box test sends more copies than needed for decompositions
+    whose processor boxes overlap much (scotch), never fewer.
+
+SourceFiles
+    pairNeighbours.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pairNeighbours_H
+#define pairNeighbours_H
+
+#include "collisionPairs.H"
+#include "barycentric.H"
+#include "boundBox.H"
+#include <cstdint>
+
+namespace Foam
+{
+
+class colloidCloud;
+class colloidParticle;
+
+class pairNeighbours
+{
+    // Private Data
+
+        const polyMesh& mesh_;
+
+        const collisionPairs search_;
+
+        //- This processor's particles taking part
+        DynamicList<colloidParticle*> local_;
+
+        //- Centres, diameters, velocities and global ids: the local
+        //  particles first, then the copies received from other processors
+        DynamicList<point> x_;
+        DynamicList<scalar> d_;
+        DynamicList<vector> U_;
+        DynamicList<label> origProc_;
+        DynamicList<label> origId_;
+
+        //- The pairs, ordered and sorted by global ids
+        DynamicList<labelPair> pairs_;
+
+        //- Every processor's mesh bounding box (static mesh: found once)
+        List<boundBox> boxes_;
+
+        //- Scratch: search diameters, a particle's place in its tet
+        DynamicList<scalar> searchD_;
+        struct tet
+        {
+            barycentric coordinates;
+            label cell;
+            label face;
+            label pt;
+        };
+        DynamicList<tet> tets_;
+
+
+    // Private Member Functions
+
+        //- The centres of the particles of tets_ (particle::position())
+        void centres();
+
+        //- Append the other processors' particles within reach of this
+        //  processor's mesh bounding box
+        void exchange(const scalar reach);
+
+
+public:
+
+    //- Debug switch: check the centres against particle::position()
+    ClassName("pairNeighbours");
+
+
+    // Constructors
+
+        explicit pairNeighbours(const polyMesh& mesh);
+
+
+    // Member Functions
+
+        //- Gather the cloud's particles (mobileOnly: not the adsorbed
+        //  ones), in parallel those of other processors within reach, and
+        //  the pairs whose centres are closer than (1 + inflate)(d_i+d_j)/2
+        //  (bruteForce: test every pair instead of the grid search)
+        void gather
+        (
+            colloidCloud& cloud,
+            const bool mobileOnly,
+            const scalar inflate,
+            const bool bruteForce
+        );
+
+        //- The pairs (i, j): at least one local, id(i) < id(j), sorted
+        const DynamicList<labelPair>& pairs() const { return pairs_; }
+
+        //- Number of local particles: indices below it are this
+        //  processor's, local(i)
+        label nLocal() const { return local_.size(); }
+        bool isLocal(const label i) const { return i < local_.size(); }
+        colloidParticle& local(const label i) const { return *local_[i]; }
+
+        const point& x(const label i) const { return x_[i]; }
+        scalar d(const label i) const { return d_[i]; }
+        const vector& U(const label i) const { return U_[i]; }
+        vector& U(const label i) { return U_[i]; }
+
+        //- Global id: origProc in the high, origId in the low 32 bits
+        std::uint64_t id(const label i) const
+        {
+            return
+                (std::uint64_t(std::uint32_t(origProc_[i])) << 32)
+              | std::uint64_t(std::uint32_t(origId_[i]));
+        }
+};
+
+} // End namespace Foam
+
+#endif
