@@ -172,6 +172,21 @@ Foam::Random Foam::colloidCloud::particleRandom
 }
 
 
+Foam::Random Foam::colloidCloud::pairRandom
+(
+    const std::uint64_t id1,
+    const std::uint64_t id2
+) const
+{
+    std::uint64_t h = mix(std::uint64_t(seed_));
+    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
+    h = mix(h ^ std::uint64_t(collisionDraws));
+    h = mix(h ^ id1);
+    h = mix(h ^ id2);
+    return Random(label(h >> 33));
+}
+
+
 void Foam::colloidCloud::findAdsorbedPatches()
 {
     for (colloidParticle& p : *this)
@@ -304,8 +319,7 @@ void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
     label nCollisions = 0;
     if (collision_->active())
     {
-        Random rnd(stepRandom(collisionDraws, true));
-        nCollisions = collision_->collide(*this, rnd);
+        nCollisions = collision_->collide(*this);
         accounting_.countCollisions(nCollisions);
     }
     stepCollisions_ = returnReduce(nCollisions, sumOp<label>());

@@ -23,13 +23,13 @@ Description
     particles exert them but do not move.  In parallel the pairs straddling
     processor boundaries are included (pairNeighbours).
 
-    Random numbers: each step and purpose (injection, collisions) gets an
-    OpenFOAM Random seeded from a hash of the case's `seed`, the time-step
-    index and, for collisions, the processor number, so a run is
-    reproducible, a resumed run continues the sequence of an uninterrupted
-    one, and injection draws the same numbers on every processor.  Brownian
-    draws hash the particle's identity and sub-step instead of the
-    processor, so they do not depend on the decomposition either.
+    Random numbers: each step and purpose (injection) gets an OpenFOAM
+    Random seeded from a hash of the case's `seed` and the time-step index,
+    so a run is reproducible, a resumed run continues the sequence of an
+    uninterrupted one, and injection draws the same numbers on every
+    processor.  Brownian draws hash the particle's identity and sub-step,
+    and a collision's the global ids of its pair, so they do not depend on
+    the decomposition either.
 
 SourceFiles
     colloidCloud.C
@@ -215,6 +215,16 @@ public:
                 const label origProc,
                 const label origId,
                 const label subStep
+            ) const;
+
+            //- The generator of the collision of the particles of global ids
+            //  id1 < id2 (origProc in the high, origId in the low 32 bits)
+            //  in this time step: seeded from a hash of seed, the time-step
+            //  index and both ids, so it does not depend on the processor
+            Random pairRandom
+            (
+                const std::uint64_t id1,
+                const std::uint64_t id2
             ) const;
 
             //- Whether particles need their wall separation each sub-step

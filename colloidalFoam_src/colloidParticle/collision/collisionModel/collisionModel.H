@@ -64,9 +64,10 @@ public:
         //- False for `none`
         virtual bool active() const { return true; }
 
-        //- Collide the particles of this processor; returns the number of
-        //  collisions
-        virtual label collide(colloidCloud& cloud, Random& rnd) const = 0;
+        //- Collide the particles of this processor (with those of other
+        //  processors within reach); returns the number of collisions
+        //  counted on this processor
+        virtual label collide(colloidCloud& cloud) const = 0;
 };
 
 } // End namespace Foam

@@ -3,8 +3,10 @@ Class
     Foam::collisionPairs
 
 Description
-    Candidate pairs for particle-particle collisions: the overlapping pairs
-    of spheres, centres closer than (d_i + d_j)/2 (SPEC 5).
+    Candidate pairs of spheres: the overlapping pairs, centres closer than
+    (d_i + d_j)/2 -- hard-sphere collisions (SPEC 5) -- or, with each
+    diameter inflated by the cutoff, the pairs within the cutoff of the
+    particle-particle forces (SPEC 3.3).
 
     The grid search (issue 8) bins the centres in a uniform grid whose bins
     are at least the largest diameter wide, so an overlapping pair lies in
@@ -14,14 +16,16 @@ Description
     found by cursors that only move forward: O(N) per call, whatever the
     mesh.  Where there are fewer particles than rows of bins, two scans of
     key ranges holding those 14 bins (and a few extra particles, tested
-    too) replace the five exact ones.  Brute force tests every pair.  Both return the same sorted list,
-    so the collision sequence does not depend on the search.  Buffers are
-    kept between calls (no allocation per step once warm).
+    too) replace the five exact ones.  Brute force tests every pair.  Both
+    return the same sorted list.  Buffers are kept between calls (no
+    allocation per step once warm).
 
-    Limitation: only the particles of one processor are paired, and
-    positions are not mapped across cyclic patches, so two particles
-    overlapping across a processor boundary or a cyclic patch do not
-    collide (they do once both are on the same side).
+    It pairs the spheres it is given: pairNeighbours gives it this
+    processor's particles and, in parallel, copies of the other
+    processors' within reach, so pairs straddling a processor boundary are
+    found (issue 8 item 2).  Positions are not mapped across cyclic
+    patches: two particles overlapping across a cyclic patch are not paired
+    (they are once both are on the same side).
 
 SourceFiles
     collisionPairs.C

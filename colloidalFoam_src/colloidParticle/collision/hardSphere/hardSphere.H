@@ -12,11 +12,27 @@ Description
     of mass velocity is kept (4.68-4.73), so momentum and kinetic energy are
     conserved to round-off.
 
-    Overlapping pairs come from collisionPairs (a grid search, O(N); see
-    there for the processor and cyclic limitation) and are collided in sorted
-    order, each after re-testing the approach with the velocities left by
-    the collisions before it.  Adsorbed particles are part of the wall and
-    take no part.
+    Overlapping pairs come from pairNeighbours (the grid search of
+    collisionPairs, O(N), and in parallel the other processors' particles
+    within reach: pairs straddling a processor boundary collide, issue 8)
+    and are collided in order of the global ids (origProc, origId) of the
+    pair, each after re-testing the approach with the velocities left by
+    the collisions before it.  Each collision draws its direction from its
+    own generator, seeded by the pair's global ids, the time step and the
+    case's seed (colloidCloud::pairRandom): a pair collides alike in a
+    serial and a parallel run, and a cross pair alike on both processors,
+    each keeping its own particle's new velocity.  Adsorbed particles are
+    part of the wall and take no part.
+
+    Limitations: a particle in several collisions in one step takes them in
+    the order of the global ids; a processor sees the collisions of its own
+    particles only, so when a particle of another processor also collides
+    with a third particle out of this processor's sight (a chain across a
+    boundary in one step) the two processors may continue from different
+    velocities.  Particles injected during a run take their ids from the
+    processor that injects them: their collisions depend on the
+    decomposition.  Positions are not mapped across cyclic patches: no
+    collisions across them.
 
     \verbatim
     collision
@@ -35,13 +51,10 @@ SourceFiles
 #define hardSphere_H
 
 #include "collisionModel.H"
-#include "collisionPairs.H"
-#include "barycentric.H"
+#include "pairNeighbours.H"
 
 namespace Foam
 {
-
-class colloidParticle;
 
 namespace collisionModels
 {
@@ -52,33 +65,11 @@ class hardSphere
 {
     // Private Data
 
-        //- Test every pair instead of the cell neighbours
+        //- Test every pair instead of the grid search
         const bool bruteForce_;
 
-        const collisionPairs pairs_;
-
-        //- Per-step buffers (the particles taking part, their centres and
-        //  diameters, the overlapping pairs)
-        mutable DynamicList<colloidParticle*> particles_;
-        mutable DynamicList<point> positions_;
-        mutable DynamicList<scalar> diameters_;
-        mutable DynamicList<labelPair> overlapping_;
-
-        //- Where a particle is: its barycentric coordinates and tet
-        struct tet
-        {
-            barycentric coordinates;
-            label cell;
-            label face;
-            label pt;
-        };
-        mutable DynamicList<tet> tets_;
-
-
-    // Private Member Functions
-
-        //- The centres of the particles of tets_ (particle::position())
-        void centres(const polyMesh& mesh, DynamicList<point>& x) const;
+        //- The particles and pairs of a step (buffers kept between steps)
+        mutable pairNeighbours neighbours_;
 
 
 public:
@@ -90,14 +81,17 @@ public:
 
     // Member Functions
 
-        label collide(colloidCloud& cloud, Random& rnd) const override;
+        label collide(colloidCloud& cloud) const override;
 
-        //- Collide two particles (Eqs. 4.63-4.73): new velocities with the
-        //  same centre-of-mass velocity and relative speed
+        //- Collide two particles of diameters d1, d2 (Eqs. 4.63-4.73): new
+        //  velocities U1, U2 with the same centre-of-mass velocity and
+        //  relative speed, the direction drawn from rnd
         static void collidePair
         (
-            colloidParticle& p1,
-            colloidParticle& p2,
+            const scalar d1,
+            const scalar d2,
+            vector& U1,
+            vector& U2,
             Random& rnd
         );
 };

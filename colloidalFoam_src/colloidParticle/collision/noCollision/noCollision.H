@@ -32,7 +32,7 @@ public:
 
     bool active() const override { return false; }
 
-    label collide(colloidCloud&, Random&) const override { return 0; }
+    label collide(colloidCloud&) const override { return 0; }
 };
 
 } // End namespace collisionModels
