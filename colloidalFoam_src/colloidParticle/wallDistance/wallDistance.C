@@ -151,6 +151,7 @@ void Foam::wallDistance::prepare()
         }
         // Round-off of coordinates of this size, with a wide safety factor
         b.slack = 1e-10*(mag(b.lo) + mag(b.hi)) + 1e-9*mag(b.hi - b.lo);
+        b.planar = f.size() > 3 && b.tol <= 1e-12*mag(b.hi - b.lo);
         b.tol += b.slack;
     }
 
@@ -185,6 +186,30 @@ void Foam::wallDistance::prepare()
 }
 
 
+inline bool Foam::wallDistance::footInside
+(
+    const face& f,
+    const vector& n,
+    const point& p
+) const
+{
+    // Left of every edge seen along the normal (the points of an OpenFOAM
+    // face turn anticlockwise about it): inside the face, or, for a
+    // non-convex face, inside its kernel (then the fan is used)
+    const label nPoints = f.size();
+    for (label k = 0; k < nPoints; ++k)
+    {
+        const point& v0 = points_[f[k]];
+        const point& v1 = points_[f[f.fcIndex(k)]];
+        if ((((v1 - v0) ^ (p - v0)) & n) < 0)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 inline Foam::scalar Foam::wallDistance::faceDistance
 (
     const label i,
@@ -207,7 +232,17 @@ inline Foam::scalar Foam::wallDistance::faceDistance
         return hit.distance();
     }
 
-    const point& ctr = bounds_[i].centre;
+    const faceBound& b = bounds_[i];
+    if (b.planar && footInside(f, b.normal, p))
+    {
+        // The foot of p on the face's plane: one dot product instead of a
+        // triangle fan (issue 8: most queries of a flat wall end here)
+        const scalar s = (p - b.centre) & b.normal;
+        nearest = p - s*b.normal;
+        return mag(s);
+    }
+
+    const point& ctr = b.centre;
     scalar distance = GREAT;
     nearest = p;
 
@@ -577,14 +612,16 @@ Foam::wallDistance::nearestWall Foam::wallDistance::nearest
 
     if (bruteForce_)
     {
+        // Every face, with the arithmetic of the cell search (faceDistance)
         forAll(wallFaces_, i)
         {
-            const pointHit hit = wallFaces_[i].nearestPoint(p, points_);
-            if (hit.distance() < result.distance)
+            point q;
+            const scalar d = faceDistance(i, p, q);
+            if (d < result.distance)
             {
                 result.found = true;
-                result.distance = hit.distance();
-                result.nearest = hit.rawPoint();
+                result.distance = d;
+                result.nearest = q;
                 result.patch = wallPatches_[i];
             }
         }
@@ -642,7 +679,8 @@ bool Foam::wallDistance::contact
             }
 
             const face& f = wallFaces_[i];
-            if (f.nearestPoint(p, points_).distance() > reach)
+            point q;
+            if (faceDistance(i, p, q) > reach)
             {
                 continue;
             }

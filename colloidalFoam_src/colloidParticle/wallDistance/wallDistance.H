@@ -90,6 +90,9 @@ private:
         scalar tol;
         //- Round-off allowance of the bounds [m]
         scalar slack;
+        //- Flat to round-off: where the foot of a point on its plane lies
+        //  inside it, that foot is its nearest point
+        bool planar;
     };
 
 
@@ -163,7 +166,17 @@ private:
         //- Precompute the bounds and build the octree
         void prepare();
 
-        //- Exact distance and nearest point of face i: the arithmetic of
+        //- Whether the foot of p on the plane of face f (unit normal n)
+        //  lies inside it
+        inline bool footInside
+        (
+            const face& f,
+            const vector& n,
+            const point& p
+        ) const;
+
+        //- Exact distance and nearest point of face i: the foot on its
+        //  plane when that is inside a planar face, else the arithmetic of
         //  face::nearestPoint with the fan apex precomputed
         inline scalar faceDistance
         (
