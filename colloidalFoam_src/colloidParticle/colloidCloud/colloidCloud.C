@@ -105,7 +105,26 @@ Foam::colloidCloud::colloidCloud
     deposition_(mesh, cloudName),
     stepCollisions_(0),
     warnedCourant_(false),
-    stepCourant_(0)
+    stepCourant_(0),
+    needsWalls_
+    (
+        colloidal_.active() || adsorption_ || hydrodynamics_->active()
+    ),
+    // The largest separation a wall matters at, per unit radius: the
+    // colloidal cutoff (h < cutoff d), adsorption (h <= H0 a), the wall
+    // hydrodynamics cutoff (h < cutoff a)
+    reachPerRadius_
+    (
+        max
+        (
+            colloidal_.active() ? colloidal_.cutoffDiameters()*2 : 0,
+            max
+            (
+                adsorption_ ? H0_ : 0,
+                hydrodynamics_->active() ? hydrodynamics_->cutoff() : 0
+            )
+        )
+    )
 {
     if (rhop_ <= 0 || e_ < 0 || e_ > 1 || mu_ < 0 || mu_ > 1)
     {
@@ -261,28 +280,6 @@ void Foam::colloidCloud::pairForces()
             nb.local(j).Fp() -= Fi;
         }
     }
-}
-
-
-bool Foam::colloidCloud::needsWallDistance() const
-{
-    return colloidal_.active() || adsorption_ || hydrodynamics_->active();
-}
-
-
-Foam::scalar Foam::colloidCloud::wallReach(const scalar a) const
-{
-    const scalar hMax = max
-    (
-        colloidal_.active() ? colloidal_.cutoffDiameters()*2*a : 0,
-        max
-        (
-            adsorption_ ? H0_*a : 0,
-            hydrodynamics_->active() ? hydrodynamics_->cutoff()*a : 0
-        )
-    );
-    // Round-off margin: h = distance - a is compared with the cutoff
-    return (a + hMax)*(1 + 1e-12);
 }
 
 

@@ -143,6 +143,12 @@ class colloidCloud
         //- Largest particle Courant number noted in this step
         scalar stepCourant_;
 
+        //- Whether any physics needs the wall separation (see
+        //  needsWallDistance), and the separation it needs per unit radius
+        //  (see wallReach): fixed at construction, asked per sub-step
+        const bool needsWalls_;
+        const scalar reachPerRadius_;
+
 
     // Private Member Functions
 
@@ -228,13 +234,18 @@ public:
             ) const;
 
             //- Whether particles need their wall separation each sub-step
-            bool needsWallDistance() const;
+            bool needsWallDistance() const { return needsWalls_; }
 
             //- Centre-to-wall distance within which a particle of radius a
             //  needs its nearest wall: the colloidal cutoff (h < cutoff*d)
             //  and the adsorption threshold (h <= H0*a).  Further away the
             //  wall search does no work and reports no wall (issue 8).
-            scalar wallReach(const scalar a) const;
+            scalar wallReach(const scalar a) const
+            {
+                // Round-off margin: h = distance - a is compared with the
+                // cutoff
+                return (a + reachPerRadius_*a)*(1 + 1e-12);
+            }
 
             //- Near-wall sub-steps and implicit colloidal force (issue 7)
             bool subStepping() const

@@ -16,7 +16,9 @@ Foam::doubleLayerModels::LSA::LSA(const dictionary& dict)
 :
     doubleLayerModel(dict),
     el_(dict),
-    nkT_(el_.n*el_.kT)
+    nkT_(el_.n*el_.kT),
+    gammaWall_(64*std::tanh(el_.yParticle/4)*std::tanh(el_.yWall/4)),
+    gammaPair_(64*std::tanh(el_.yParticle/4)*std::tanh(el_.yParticle/4))
 {}
 
 
@@ -28,8 +30,7 @@ Foam::scalar Foam::doubleLayerModels::LSA::force
 {
     using constant::mathematical::pi;
     const scalar bracket =
-        64*std::tanh(el_.yParticle/4)*std::tanh(el_.yWall/4)
-       *std::exp(-el_.kappa*h);
+        gammaWall_*std::exp(-el_.kappa*h);
     return 2*pi*a*nkT_/el_.kappa*bracket;
 }
 
@@ -42,8 +43,7 @@ Foam::scalar Foam::doubleLayerModels::LSA::energy
 {
     using constant::mathematical::pi;
     const scalar bracket =
-        64*std::tanh(el_.yParticle/4)*std::tanh(el_.yWall/4)
-       *std::exp(-el_.kappa*h);
+        gammaWall_*std::exp(-el_.kappa*h);
     return 2*pi*a*nkT_/(el_.kappa*el_.kappa)*bracket;
 }
 
@@ -58,7 +58,6 @@ Foam::scalar Foam::doubleLayerModels::LSA::forceSphereSphere
     using constant::mathematical::pi;
     const scalar a = a1*a2/(a1 + a2);
     const scalar bracket =
-        64*std::tanh(el_.yParticle/4)*std::tanh(el_.yParticle/4)
-       *std::exp(-el_.kappa*h);
+        gammaPair_*std::exp(-el_.kappa*h);
     return 2*pi*a*nkT_/el_.kappa*bracket;
 }

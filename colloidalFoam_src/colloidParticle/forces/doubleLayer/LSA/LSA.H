@@ -40,6 +40,11 @@ class LSA
         //- n k_B T [J/m^3]
         const scalar nkT_;
 
+        //- 64 gamma_p gamma_w and 64 gamma_p^2, gamma = tanh(y/4) (Eq.
+        //  4.38): constant, computed once
+        const scalar gammaWall_;
+        const scalar gammaPair_;
+
 
 public:
 
