@@ -68,6 +68,7 @@ WRITE_CONTROLS = ("timeStep", "runTime")
 WRITE_FORMATS = ("ascii", "binary")
 DECOMPOSITION_METHODS = ("scotch", "simple")
 GEOMETRY_KINDS = ("box", "channel")
+FLOW_PROFILES = ("uniform", "poiseuille")  # fluid.profile: the flow written at the start
 
 # The six faces of the axis-aligned domain, in (axis, side) order.
 FACES = ("xmin", "xmax", "ymin", "ymax", "zmin", "zmax")
@@ -153,6 +154,10 @@ class Fluid:
     gravity: Vec3  # [m/s^2]
     inlet_velocity: Vec3 | None  # fixedValue on every inlet patch
     initial_velocity: Vec3
+    #: "uniform": initial_velocity inside, inlet_velocity on inlets; "poiseuille" (channel): the fully
+    #: developed plane Poiseuille profile with mean |inlet_velocity|, inside and on the inlet
+    profile: str = "uniform"
+    frozen: bool = False  # never solve the fluid: the flow stays as written (solveFluid false)
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,6 +189,7 @@ class Injection:
     velocity_variance: float
     diameter_mean: float
     diameter_variance: float
+    flux_weighted: bool = False  # position density proportional to the fluid speed (fluxWeighted)
 
 
 @dataclass(frozen=True)
@@ -620,7 +626,7 @@ def _mesh(sec: _Section | None) -> Mesh | None:
     return Mesh(cells, grading)  # type: ignore[arg-type]
 
 
-FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity")
+FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity", "profile", "frozen")
 
 
 def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
@@ -632,9 +638,32 @@ def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
     gravity = sec.vector("gravity", DEFAULT_GRAVITY[kind], unit="m/s^2")
     initial = sec.vector("initial_velocity", (0.0, 0.0, 0.0), unit="m/s")
     inlet = _inlet_velocity(sec, geometry)
-    if None in (nu, rho, gravity, initial) or inlet is False:
+    profile = sec.choice("profile", FLOW_PROFILES, "uniform")
+    frozen = sec.boolean("frozen", False)
+    if None in (nu, rho, gravity, initial, profile, frozen) or inlet is False:
         return None
-    return Fluid(nu, rho, gravity, inlet, initial)  # type: ignore[arg-type]
+    if profile == "poiseuille" and not _poiseuille_ok(sec, geometry, inlet):
+        return None
+    return Fluid(nu, rho, gravity, inlet, initial, profile, frozen)  # type: ignore[arg-type]
+
+
+def _poiseuille_ok(sec: _Section, geometry: Geometry | None, inlet: Vec3 | None) -> bool:
+    """profile = "poiseuille": a channel, its inlet velocity along x, no initial_velocity of its own."""
+    ok = True
+    if geometry is not None and geometry.kind != "channel":
+        sec.problems.add(sec.key("profile"), "poiseuille", "needs a channel (walls at y = 0 and y = gap)",
+                         'geometry.kind = "channel", or profile = "uniform"')
+        return False
+    if inlet is not None and (inlet[1] != 0 or inlet[2] != 0):
+        sec.problems.add(sec.key("inlet_velocity"), list(inlet), "the Poiseuille profile runs along x",
+                         "a speed > 0 [m/s] (the profile's mean), or [u, 0, 0]")
+        ok = False
+    if sec.has("initial_velocity"):
+        sec.problems.add(sec.key("initial_velocity"), sec.data["initial_velocity"],
+                         'profile = "poiseuille" sets the initial flow (from inlet_velocity)',
+                         'no initial_velocity, or profile = "uniform"')
+        ok = False
+    return ok
 
 
 def _inlet_velocity(sec: _Section, geometry: Geometry | None) -> Vec3 | None | bool:
@@ -1156,7 +1185,7 @@ def _no_overlap_ok(problems: _Problems, cloud: _Cloud) -> bool:
 # --------------------------------------------------------------------------
 
 INJECTION_KEYS = ("model", "start", "end", "box_min", "box_max", "count_mean", "count_variance", "rate",
-                  "velocity_mean", "velocity_variance", "diameter_mean", "diameter_variance")
+                  "velocity_mean", "velocity_variance", "diameter_mean", "diameter_variance", "flux_weighted")
 
 
 def _injection(sec: _Section | None, geometry: Geometry | None) -> Injection | None | bool:
@@ -1181,6 +1210,7 @@ def _injection(sec: _Section | None, geometry: Geometry | None) -> Injection | N
         "velocity_variance": sec.number("velocity_variance", 0.0, NON_NEGATIVE, "m^2/s^2"),
         "diameter_mean": sec.number("diameter_mean", bound=POSITIVE, unit="m"),
         "diameter_variance": sec.number("diameter_variance", 0.0, NON_NEGATIVE, "m^2"),
+        "flux_weighted": sec.boolean("flux_weighted", False),
     }
     if any(v is None for v in values.values()):
         return False

@@ -217,6 +217,7 @@ def _context(scene: Scene) -> dict[str, Any]:
         "start_time_name": time_name(run.start_time, precision),
         "parallel": scene.parallel,
         "fluid": scene.fluid,
+        "flow": _flow(scene),
         "particles": scene.particles,
         "n_particles": len(scene.particles),
         "walls": scene.walls,
@@ -226,6 +227,37 @@ def _context(scene: Scene) -> dict[str, Any]:
         "seed": scene.seed,
         "cloud": CLOUD_NAME,
     }
+
+
+def cell_edges(n: int, length: float, ratio: float) -> np.ndarray:
+    """The n + 1 cell edges 0 .. length of blockMesh's simpleGrading (ratio = last cell / first cell)."""
+    if ratio == 1 or n == 1:
+        return np.linspace(0.0, length, n + 1)
+    step = ratio ** (1.0 / (n - 1))  # cell i + 1 / cell i
+    return length * (1 - step ** np.arange(n + 1)) / (1 - step**n)
+
+
+def poiseuille_profile(y: np.ndarray, gap: float, mean_velocity: float) -> np.ndarray:
+    """Plane Poiseuille u(y) = 6 U (y/G)(1 - y/G), y from the bottom wall."""
+    return 6.0 * mean_velocity * y * (gap - y) / gap**2
+
+
+def _flow(scene: Scene) -> dict[str, str]:
+    """The U entries that depend on fluid.profile: internalField, and the inlet's value."""
+    fluid = scene.fluid
+    inlet = None if fluid.inlet_velocity is None else f"uniform {foamfile.dumps(fluid.inlet_velocity)}"
+    if fluid.profile != "poiseuille":
+        return {"internal": f"uniform {foamfile.dumps(fluid.initial_velocity)}", "inlet": inlet or ""}
+    nx, ny, nz = scene.mesh.cells
+    gap = scene.geometry.lengths[1]
+    edges = cell_edges(ny, gap, scene.mesh.grading[1])
+    u = poiseuille_profile(0.5 * (edges[1:] + edges[:-1]), gap, float(np.linalg.norm(fluid.inlet_velocity)))
+    rows = [f"({float(v)!r} 0 0)" for v in u]
+    # blockMesh numbers cells x fastest, then y, then z; the inlet (x min) faces y fastest, then z
+    internal = "\n".join(row for _ in range(nz) for row in rows for _ in range(nx))
+    faces = "\n".join(row for _ in range(nz) for row in rows)
+    return {"internal": f"nonuniform List<vector>\n{nx * ny * nz}\n(\n{internal}\n)\n",
+            "inlet": f"nonuniform List<vector>\n{ny * nz}\n(\n{faces}\n)\n"}
 
 
 def _vertices(scene: Scene) -> list[tuple[float, float, float]]:
