@@ -47,7 +47,11 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        #include "CourantNo.H"
+        // The flow's Courant number changes only when the flow is solved
+        if (solveFluid || runTime.timeIndex() == runTime.startTimeIndex() + 1)
+        {
+            #include "CourantNo.H"
+        }
 
         // Particles move through the flow of the previous step: injection,
         // tracking, collisions, deposition and accounting (SPEC 2-8)
