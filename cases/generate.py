@@ -352,6 +352,71 @@ def deposition() -> Case:
     return Case("deposition", "Deposition and surface coverage (SPEC 11.6).", _order(scene))
 
 
+# --------------------------------------------------------------------------
+# Issue 9.4: deposition of Brownian particles against the Leveque solution
+# --------------------------------------------------------------------------
+
+LEVEQUE_D = 0.1e-6  # particle diameter [m]
+LEVEQUE_SHEAR = 10.0  # wall shear rate [1/s]
+LEVEQUE_GAP, LEVEQUE_WALL, LEVEQUE_ENTRY, LEVEQUE_WIDTH = 0.3e-3, 1e-3, 0.1e-3, 50e-6  # [m]
+LEVEQUE_LAYER = 33e-6  # top of the injected layer [m], 2 delta(L)
+LEVEQUE_DT = 5e-3  # [s]
+LEVEQUE_RATE = 10000.0  # particles per second (full variant; the quick one injects a tenth)
+LEVEQUE_WRITE, LEVEQUE_END = 11.0, 44.0  # [s]: writes at 11, 22, 33, 44 s; counted from 22 s
+
+
+def leveque() -> Case:
+    from pycolloid import physics
+
+    d, gam, G, L, E, W, H = (LEVEQUE_D, LEVEQUE_SHEAR, LEVEQUE_GAP, LEVEQUE_WALL, LEVEQUE_ENTRY, LEVEQUE_WIDTH,
+                             LEVEQUE_LAYER)
+    D = physics.stokes_einstein(d, nu=NU, rho=RHO_WATER)
+    U = gam * G / 6
+    delta = {f: float(physics.leveque_thickness(f * L, D, gam)) for f in (0.1, 0.9, 1.0)}
+    pe = float(physics.leveque_peclet(0.1 * L, D, gam))
+    kick = math.sqrt(2 * D * LEVEQUE_DT)
+    transit = L / (gam * delta[1.0])
+    scene = {
+        "description": "Issue 9.4: Brownian deposition on a perfectly absorbing wall in a frozen Poiseuille flow "
+                       "against the Leveque solution",
+        "seed": 1,
+        "geometry": {"#": (f"Channel: inlet x = {-E * 1e3:g} mm, injection plane x = 0, outlet x = L = {L * 1e3:g} mm "
+                           f"(the absorbing\nwall compared); walls bottom y = 0 / top y = G = {G * 1e3:g} mm; cyclic "
+                           f"sides z = 0 / {W * 1e6:g} um (the width only\nscales the particle count)."),
+                     "kind": "channel", "lengths": [E + L, G, W], "origin": [-E, 0.0, 0.0]},
+        "mesh": {"#": (f"2 um across the gap (the cellPoint interpolation of the profile is linear in each cell: the "
+                       f"wall shear\nrate is exact to ~0.5 %); the flow does not change along x, x = 0 lies inside a cell."),
+                 "cells": [12, 150, 1]},
+        "fluid": {"#": (f"Water (SPEC 10). Mean velocity U = gamma G/6 = {U * 1e3:g} mm/s: wall shear rate gamma = "
+                        f"{gam:g} 1/s; Re = {U * G / NU:.2g}."),
+                  "nu": NU, "rho": RHO_WATER, "gravity": Note([0.0, 0.0, 0.0], "off"),
+                  "inlet_velocity": Note(U, "m/s: the mean of the Poiseuille profile"),
+                  "profile": Note("poiseuille", "fully developed from the inlet on"),
+                  "frozen": Note(True, "one-way, steady: written once, never solved")},
+        "particles": {"rho_p": RHO_LATEX},
+        "injection": {"#": (f"Particles enter on the plane x = 0 (zero thickness, inside a cell), centres y = a .. "
+                            f"{H * 1e6:g} um = 2 delta(L):\nn_inf is the concentration of that layer; the particles "
+                            f"above it do not reach the wall within L.\nThe full variant counts ~22,000 captures "
+                            f"on 0 .. L in the 22 s window; the quick one a tenth of them."),
+                      "model": "poisson", "start": 0.0, "end": LEVEQUE_END,
+                      "box_min": [0.0, d / 2, 0.0], "box_max": [0.0, H, W],
+                      "rate": Note(LEVEQUE_RATE, "particles per second"), "diameter_mean": d,
+                      "flux_weighted": Note(True, "density ~ u(y): the inflow of a uniform concentration")},
+        "walls": {"e": 0.0, "mu": 1.0},
+        "physics": {"#": (f"Brownian motion (D = {D:.3g} m^2/s); adsorbed at contact (h/a <= H0: {0.002 * d / 2 * 1e9:g}"
+                          f" nm); no DLVO force, gravity or\nwall hydrodynamics: the perfectly absorbing wall of "
+                          f"Leveque's problem."),
+                    "brownian": True, "adsorption": True, "H0": 0.002},
+        "run": {"#": (f"sqrt(2 D dt) = {kick * 1e6:.2g} um = {kick / delta[0.1]:.2g} delta(0.1 L) (delta(0.1 L) = "
+                      f"{delta[0.1] * 1e6:.3g} um, delta(0.9 L) = {delta[0.9] * 1e6:.3g} um = {delta[0.9] / G:.2g} G;\n"
+                      f"Pe_x = {pe:.2g} at 0.1 L). Captures counted from t0 = 22 s >= 3.5 L/(gamma delta(L)) = "
+                      f"{3.5 * transit:.3g} s, the transient."),
+                "dt": LEVEQUE_DT, "end_time": LEVEQUE_END, "write_control": "runTime",
+                "write_interval": Note(LEVEQUE_WRITE, "s")},
+    }
+    return Case("leveque", "Deposition against the Leveque solution (issue 9.4).", scene)
+
+
 def merge(scene: dict[str, Any], extra: dict[str, Any]) -> None:
     """Add extra's tables to scene, merging tables both have (comments joined)."""
     for name, table in extra.items():
@@ -424,7 +489,7 @@ def all_cases() -> list[Case]:
     cases += [drag(label, d, n) for label, d in DRAG_DIAMETERS.items() for n in DRAG_MESHES]
     cases += [capture(v, e, c) for v in VDW for e in EDL for c in (0.1, 0.01, 0.001)]
     cases += [microchannel(n) for n in MICRO_CASES]
-    cases += [deposition(), default()]
+    cases += [deposition(), leveque(), default()]
     return cases
 
 

@@ -11,6 +11,7 @@ Each experiment is a module with ``NAME``, ``TITLE``, ``SPEC`` and
 ``microchannel``       11.5  cases 1–8: stability and particle accounting
 ``deposition``         11.6  surface coverage θ(t), Brownian motion off and on
 ``wall_hydrodynamics`` issue 10: λ⊥, λ∥, f* against h/a; settling, barometric
+``leveque``            issue 9.4: Brownian deposition flux along a wall vs Lévêque
 ``studies``            issue 7: dt, mesh and cutoff against accuracy and cost
 =====================  ==========================================================
 
@@ -51,6 +52,7 @@ EXPERIMENTS: dict[str, str] = {
     "microchannel": "pycolloid.verify.microchannel",
     "deposition": "pycolloid.verify.deposition",
     "wall_hydrodynamics": "pycolloid.verify.wall_hydrodynamics",
+    "leveque": "pycolloid.verify.leveque",
     "studies": "pycolloid.verify.studies",
 }
 

@@ -95,7 +95,7 @@ def _compact(value: Any) -> Any:
 # Markdown
 # --------------------------------------------------------------------------
 
-ORDER = ("wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition", "wall_hydrodynamics", "studies")
+ORDER = ("wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition", "wall_hydrodynamics", "leveque", "studies")
 
 
 def _cell(x: Any) -> str:
