@@ -16,11 +16,12 @@ are tracked by
   (drag, gravity, wall rebound) -- the yardstick,
 
 runs interleaved, each repeated; medians are reported.  The cost of a
-particle-step is the CPU time per time step the solver reports
-(``ExecutionTime``, from the first steps on, so start-up and reading the
-cloud are excluded) minus that of the same run with no particles, divided
-by N (also given: the minimum over the repeats, the least disturbed by a
-busy machine).  The wall faces grow 16x on the fine mesh (16x the cells
+particle-step is the CPU time of the cloud's move per time step, summed
+over the ranks, that the solvers print ("Cloud move CPU", after the warm-up
+steps: no start-up, fluid, Courant number or output in it), minus that of
+the same run with no particles (building the flow interpolation, O(cells)),
+divided by N; also given: the minimum over the repeats, the least disturbed
+by a busy machine.  The fluid solve's cost per step is from ``ExecutionTime``.  The wall faces grow 16x on the fine mesh (16x the cells
 across the channel, so particles cross as many cells per step).
 
 `bench()` returns a :class:`BenchReport` (``.text()``, ``.to_json()``).
@@ -183,6 +184,7 @@ def _freeze(case_dir: Path, cells: Sequence[int], lengths: Sequence[float], u_me
 
 _EXECUTION = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s", re.MULTILINE)
 _PARTICLES = re.compile(r"^Cloud: particles (\d+)", re.MULTILINE)
+_MOVE_CPU = re.compile(r"^Cloud move CPU: ([0-9.eE+-]+) s", re.MULTILINE)
 _FATAL = re.compile(r"FOAM FATAL", re.MULTILINE)
 
 
@@ -205,8 +207,12 @@ class BenchRun:
 
 
 def measure(case_dir: Path, solver: str, n_procs: int = 1, warmup: int = 2, log_name: str | None = None,
-            solver_dir: Path | None = None) -> tuple[float, float, int, float]:
+            solver_dir: Path | None = None, cloud_only: bool = True) -> tuple[float, float, int, float]:
     """Run the solver on a prepared case; (s per step after warm-up, s to the end of step 1, particles at the end, wall s).
+
+    The seconds per step are the cloud's move CPU time summed over the ranks
+    (``cloud_only``, the solvers print it), else the whole step's CPU time
+    on the master rank (``ExecutionTime``: with the fluid solve).
 
     ``solver_dir`` holds bin/ and lib/ of a snapshot of the build (see `snapshot_build`).
     """
@@ -228,7 +234,12 @@ def measure(case_dir: Path, solver: str, n_procs: int = 1, warmup: int = 2, log_
     counts = [int(c) for c in _PARTICLES.findall(proc.stdout)]
     if len(times) < warmup + 2:
         raise SolverError(f"{case_dir}: {solver} printed {len(times)} ExecutionTime lines; need >= {warmup + 2}")
-    per_step = (times[-1] - times[warmup - 1]) / (len(times) - warmup)
+    moves = [float(t) for t in _MOVE_CPU.findall(proc.stdout)]
+    if cloud_only and len(moves) == len(times):
+        # The cloud's own CPU time (all ranks): no fluid, I/O or start-up in it
+        per_step = statistics.fmean(moves[warmup:])
+    else:
+        per_step = (times[-1] - times[warmup - 1]) / (len(times) - warmup)
     return per_step, times[0], counts[-1] if counts else -1, wall
 
 
@@ -332,8 +343,8 @@ class BenchReport:
                     for v in VARIANTS:
                         c = self.cost(v, mesh, n, np_)
                         row[f"{v}_us_per_particle_step"] = c * 1e6
-                        # per core: the ranks share the work
-                        row[f"{v}_particle_steps_per_s_per_core"] = 1.0 / (c * np_) if c > 0 else math.nan
+                        # c is in core-seconds (the ranks' CPU summed)
+                        row[f"{v}_particle_steps_per_s_per_core"] = 1.0 / c if c > 0 else math.nan
                     row["colloidal_over_stock"] = row["colloidal_us_per_particle_step"] / row["stock_us_per_particle_step"]
                     row["plain_over_stock"] = row["plain_us_per_particle_step"] / row["stock_us_per_particle_step"]
                     for v in VARIANTS:
@@ -503,7 +514,8 @@ def bench(
             _set_entry(case / "system" / "controlDict", "endTime", repr(c.steps * _dt(case)))
             load = os.getloadavg()[0] if hasattr(os, "getloadavg") else math.nan
             per_step, first, n_end, wall = measure(case, SOLVERS[c.variant], c.n_procs,
-                                                   log_name=f"{c.variant}.{rep}", solver_dir=solver_dir)
+                                                   log_name=f"{c.variant}.{rep}", solver_dir=solver_dir,
+                                                   cloud_only=not c.fluid)
             if c.n_particles and n_end != c.n_particles and c.variant != "colloidal":
                 raise SolverError(f"{case}: {n_end} particles at the end, {c.n_particles} seeded (particles left?)")
             runs.append(BenchRun(c.variant, c.mesh, c.n_particles, c.n_procs, c.steps, per_step, first, n_end, wall,

@@ -19,6 +19,7 @@ Description
 #include "fvCFD.H"
 #include "pisoControl.H"
 #include "colloidCloud.H"
+#include <ctime>
 
 int main(int argc, char *argv[])
 {
@@ -55,7 +56,15 @@ int main(int argc, char *argv[])
 
         // Particles move through the flow of the previous step: injection,
         // tracking, collisions, deposition and accounting (SPEC 2-8)
+        // CPU seconds of the cloud's step, summed over the ranks (what
+        // `pycolloid bench` divides by the particle-steps)
+        const std::clock_t moveStart = std::clock();
         cloud.move(U, g.value());
+        const scalar moveCpu = returnReduce
+        (
+            scalar(std::clock() - moveStart)/CLOCKS_PER_SEC,
+            sumOp<scalar>()
+        );
 
         if (solveFluid)
         {
@@ -65,6 +74,7 @@ int main(int argc, char *argv[])
         runTime.write();
 
         cloud.report();
+        Info<< "Cloud move CPU: " << moveCpu << " s" << nl;
         runTime.printExecutionTime(Info);
     }
 

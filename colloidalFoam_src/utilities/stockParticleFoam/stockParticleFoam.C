@@ -14,13 +14,15 @@ Description
     are read as dimensionedScalars) and constant/transportProperties (rho,
     nu: the uniform volScalarFields solidParticleCloud looks up).  Prints
     per time step the wall-clock time of the cloud's move (maximum over the
-    ranks) and the usual ExecutionTime line.
+    ranks), its CPU time summed over the ranks ("Cloud move CPU: s", as
+    colloidalFoam) and the usual ExecutionTime line.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "solidParticleCloud.H"
 #include "clockValue.H"
+#include <ctime>
 
 int main(int argc, char *argv[])
 {
@@ -96,7 +98,13 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         const clockValue start(true);
+        const std::clock_t moveStart = std::clock();
         particles.move(g);
+        const scalar moveCpu = returnReduce
+        (
+            scalar(std::clock() - moveStart)/CLOCKS_PER_SEC,
+            sumOp<scalar>()
+        );
         double seconds = start.elapsed();
         reduce(seconds, maxOp<double>());
         moveSeconds += seconds;
@@ -104,7 +112,8 @@ int main(int argc, char *argv[])
         Info<< "Cloud: particles "
             << returnReduce(particles.size(), sumOp<label>())
             << " move " << seconds << " s (total " << moveSeconds << " s)"
-            << nl;
+            << nl
+            << "Cloud move CPU: " << moveCpu << " s" << nl;
 
         runTime.write();
         runTime.printExecutionTime(Info);
