@@ -359,6 +359,12 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
 
     res = load_case(job.case_dir)
     t0, tm, t1 = des.t0, des.window_middle, float(res[-1].time)
+    if not t0 < tm < t1 or any(abs(res.times - t).min() > 1e-9 * t for t in (t0, tm)):
+        result.check("writes at t0, mid-window and after it", False, f"last write {t1:g} s",
+                     f"writes at {t0:g} s and {tm:g} s and a later one")
+        result.tables.append(table)
+        result.wall_time = time.perf_counter() - started
+        return result
     frames = {p.time: p for p in (res.at(t) for t in (t0, tm, t1))}
     first, middle, last = (_bottom_adsorbed(frames[t], des.gap) for t in (t0, tm, t1))
     caught = new_captures(first, last)
