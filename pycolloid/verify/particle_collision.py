@@ -95,8 +95,10 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         paths[label] = np.array([p.positions for p in frames])
         d = float(first.d.mean())
         dt = float(job.scene["run"]["dt"])
-        overlap_allowed = c["relative_speed_before"] * dt  # at most one step of approach past contact
         n_coll = collisions_in_log(job.case_dir)
+        # One step of approach past contact per collision: a post-collision direction that still approaches
+        # (probability 1/2, SPEC 5) moves the pair one more step closer before it collides again
+        overlap_allowed = max(n_coll, 1) * c["relative_speed_before"] * dt
         result.data[case] = {**c, "masses": m, "diameters": first.d, "collisions": n_coll,
                              "velocities_before": first.U, "velocities_after": last.U,
                              "min_centre_distance": float(centres.min())}
@@ -111,8 +113,9 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
                      f"<= {RTOL:g} of Σ m|u|")
         result.check(f"{label}: kinetic energy conserved", c["energy_error"] <= RTOL, c["energy_error"],
                      f"<= {RTOL:g} relative")
-        result.check(f"{label}: no overlap beyond one step", centres.min() >= d - overlap_allowed * (1 + 1e-9),
-                     centres.min() / d, f">= 1 - |Δu| dt / d = {1 - overlap_allowed / d:.4g} (centre distance / d)")
+        result.check(f"{label}: no overlap beyond one step per collision", centres.min() >= d - overlap_allowed * (1 + 1e-9),
+                     centres.min() / d, f">= 1 - n |Δu| dt / d = {1 - overlap_allowed / d:.4g} (centre distance / d, n = {max(n_coll, 1)} "
+                     "collisions)")
         for i in range(2):
             momentum_rows.append([label, i + 1, _vec(first.U[i]), _vec(last.U[i]), _vec(m[i] * first.U[i]),
                                   _vec(m[i] * last.U[i])])
