@@ -124,7 +124,8 @@ def test_one_hundred_thousand_particles(solver: Path, tmp_path: Path) -> None:
                     particles={"rho_p": 1050.0, "positions": pos, "diameters": D},
                     run={"dt": 1e-3, "end_time": 3e-3, "write_interval": 3})
     times = assert_sound(run(scene, tmp_path / "many"), len(pos), upper=side)
-    assert len(times) == 2 and np.all(times[-1].positions[:, 2] < pos[:, 2])  # all settled a little
+    # all settled a little (by id: the solver keeps large clouds in the order of their cells)
+    assert len(times) == 2 and np.all(times[-1].sorted_by_id().positions[:, 2] < pos[:, 2])
 
 
 def test_no_force_limit_given(solver: Path, tmp_path: Path) -> None:

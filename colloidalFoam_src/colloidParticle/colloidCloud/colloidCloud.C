@@ -124,7 +124,9 @@ Foam::colloidCloud::colloidCloud
                 hydrodynamics_->active() ? hydrodynamics_->cutoff() : 0
             )
         )
-    )
+    ),
+    sortInterval_(particleProperties_.getOrDefault<label>("sortInterval", 10)),
+    sortMin_(particleProperties_.getOrDefault<label>("sortMin", 1000))
 {
     if (rhop_ <= 0 || e_ < 0 || e_ > 1 || mu_ < 0 || mu_ > 1)
     {
@@ -283,10 +285,59 @@ void Foam::colloidCloud::pairForces()
 }
 
 
+void Foam::colloidCloud::sortByCell()
+{
+    const label nCells = mesh_.nCells();
+    cellStart_.setSize(nCells + 1);
+    cellStart_ = 0;
+    for (const colloidParticle& p : *this)
+    {
+        ++cellStart_[p.cell() + 1];
+    }
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        cellStart_[celli + 1] += cellStart_[celli];
+    }
+    sorted_.setSize(size());
+    for (colloidParticle& p : *this)
+    {
+        sorted_[cellStart_[p.cell()]++] = &p;
+    }
+
+    // Copies in that order, allocated one after the other (contiguous in
+    // memory, read in order), then the old particles freed: reordering the
+    // links alone would make each particle a cache miss instead
+    DLListBase::clear();
+    for (const colloidParticle* p : sorted_)
+    {
+        DLListBase::append(new colloidParticle(*p));
+    }
+    for (colloidParticle* p : sorted_)
+    {
+        delete p;
+    }
+}
+
+
 void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
 {
     const scalar dt = mesh_.time().deltaTValue();
     const scalar t0 = mesh_.time().value() - dt;
+
+    // Issue 8: consecutive particles in nearby cells read the same mesh
+    // data (a mesh's cells are numbered along it): on a mesh larger than
+    // the cache, tracking and wall search otherwise miss it per particle.
+    // Nothing in the physics depends on the order (pairs and random draws
+    // go by particle ids).
+    if
+    (
+        sortInterval_ > 0
+     && size() >= sortMin_
+     && (mesh_.time().timeIndex() - 1) % sortInterval_ == 0
+    )
+    {
+        sortByCell();
+    }
 
     // SPEC 7: new particles enter at the start of the step
     if (injection_->active())

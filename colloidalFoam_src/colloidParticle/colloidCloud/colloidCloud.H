@@ -149,6 +149,16 @@ class colloidCloud
         const bool needsWalls_;
         const scalar reachPerRadius_;
 
+        //- Particles are put in the order of their cells every this many
+        //  time steps (0: never), when there are at least sortMin_ on the
+        //  processor (particleProperties sortInterval, sortMin)
+        const label sortInterval_;
+        const label sortMin_;
+
+        //- Buffers of sortByCell
+        List<colloidParticle*> sorted_;
+        labelList cellStart_;
+
 
     // Private Member Functions
 
@@ -164,6 +174,9 @@ class colloidCloud
         //- Set every particle's particle-particle colloidal force Fp
         //  (SPEC 3.3) from the current positions
         void pairForces();
+
+        //- Relink the particles in the order of their cells (counting sort)
+        void sortByCell();
 
         //- Warn (once) when a particle crossed more than a cell length in
         //  the step: particle Courant number |U| dt / V_cell^(1/3) > 1
