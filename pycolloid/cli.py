@@ -182,11 +182,12 @@ def plot(case_dir: Path, out_dir: Path | None) -> None:
 @click.option("--resume", is_flag=True, help="Continue the runs an interrupted earlier call left unfinished.")
 @user_errors
 def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int | None, resume: bool) -> None:
-    """Rerun the verification experiments of SPEC 11 against theory and write a report.
+    """Rerun the verification experiments against theory and write a report.
 
     EXPERIMENTS: any of wall_collision, particle_collision, drag, capture,
-    microchannel, deposition (default: all).  Exit code 1 when a required
-    check fails.
+    microchannel, deposition (SPEC 11), wall_hydrodynamics (issue 10),
+    leveque (issue 9), studies (issue 7); default: all.  Exit code 1 when a
+    required check fails.
     """
     from pycolloid.verify import run_experiments
 
