@@ -286,8 +286,8 @@ def _source_state() -> dict[str, Any]:
 
 
 def _steps(n: int, refine: int, quick: bool) -> int:
-    """Steps per run: about 2 s of particle work (0.2 s quick), at most 1200 (4 mm at the centreline speed)."""
-    target = 0.2 if quick else 2.0
+    """Steps per run: about 5 s of particle work (0.2 s quick), at most 1200 (4 mm at the centreline speed)."""
+    target = 0.2 if quick else 5.0
     per_step = n * 1.0e-6 + 3e-4 * refine
     return int(min(1200, max(10 if quick else 20, math.ceil(target / per_step))))
 
