@@ -126,9 +126,13 @@ def test_design_of_the_shipped_scene() -> None:
     assert des.t0 == pytest.approx(22.0) and des.window_middle == pytest.approx(33.0) and des.end_time == 44.0
     # n_inf from the rate: rate = n_inf W int u dy
     assert des.n_inf * des.width * leveque.layer_flow(*des.layer, des.gap, des.mean_velocity) == pytest.approx(des.rate)
-    # Enough captures for a few % per bin in the full variant
-    last = des.expected_captures(des.end_time - des.t0) * (0.9 ** (2 / 3) - 0.8 ** (2 / 3))
-    assert 1 / math.sqrt(last) < 0.03
+    # Enough captures for a few % per bin in the full variant: the last compared bin (0.8-0.9 L) holds
+    # W t ∫ j dx captures, integrated here from physics.leveque_flux, independently of expected_captures
+    window = des.end_time - des.t0
+    flux = lambda x: float(physics.leveque_flux(x, des.n_inf, des.D, des.shear))  # noqa: E731
+    last = des.width * window * integrate.quad(flux, 0.8 * L, 0.9 * L)[0]
+    assert last == pytest.approx(des.expected_captures(window) * (0.9 ** (2 / 3) - 0.8 ** (2 / 3)), rel=1e-9)
+    assert 1 / math.sqrt(last) == pytest.approx(0.0255, rel=0.02)  # the counting error quoted in the report
 
 
 # --------------------------------------------------------------------------
