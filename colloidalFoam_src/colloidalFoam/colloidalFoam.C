@@ -59,7 +59,8 @@ int main(int argc, char *argv[])
         // CPU seconds of the cloud's step, summed over the ranks (what
         // `pycolloid bench` divides by the particle-steps)
         const std::clock_t moveStart = std::clock();
-        cloud.move(U, g.value());
+        // The flow changes only when it is solved
+        cloud.move(U, g.value(), solveFluid);
         const scalar moveCpu = returnReduce
         (
             scalar(std::clock() - moveStart)/CLOCKS_PER_SEC,

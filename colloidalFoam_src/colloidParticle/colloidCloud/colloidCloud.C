@@ -319,7 +319,12 @@ void Foam::colloidCloud::sortByCell()
 }
 
 
-void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
+void Foam::colloidCloud::move
+(
+    const volVectorField& U,
+    const vector& g,
+    const bool flowChanged
+)
 {
     const scalar dt = mesh_.time().deltaTValue();
     const scalar t0 = mesh_.time().value() - dt;
@@ -358,8 +363,14 @@ void Foam::colloidCloud::move(const volVectorField& U, const vector& g)
         pairForces();
     }
 
-    interpolationCellPoint<vector> UInterp(U);
-    colloidParticle::trackingData td(*this, UInterp, g);
+    // The cell-to-point interpolation of the flow, O(cells): rebuilt only
+    // when the flow changed (a frozen flow builds it once)
+    if (flowChanged || !UInterp_ || UInterpField_ != &U)
+    {
+        UInterp_.reset(new interpolationCellPoint<vector>(U));
+        UInterpField_ = &U;
+    }
+    colloidParticle::trackingData td(*this, *UInterp_, g);
     Cloud<colloidParticle>::move(*this, td, dt);
     checkCourant();
 

@@ -157,6 +157,11 @@ class colloidCloud
 
         //- Buffers of sortByCell
         List<colloidParticle*> sorted_;
+
+        //- The interpolation of the flow of the last move(): O(cells) to
+        //  build, kept while the flow is frozen
+        autoPtr<interpolationCellPoint<vector>> UInterp_;
+        const volVectorField* UInterpField_ = nullptr;
         labelList cellStart_;
 
 
@@ -304,8 +309,15 @@ public:
         // Evolution
 
             //- One time step of the cloud in the fluid velocity U: inject,
-            //  track, collide, count deposition, check the accounting
-            void move(const volVectorField& U, const vector& g);
+            //  track, collide, count deposition, check the accounting.
+            //  flowChanged false: U is the field of the previous call,
+            //  unchanged (a frozen flow), and its interpolation is reused.
+            void move
+            (
+                const volVectorField& U,
+                const vector& g,
+                const bool flowChanged = true
+            );
 
             //- Explicit momentum source of the particles for the fluid's
             //  momentum equation [m/s^2] (zero with one-way coupling)
