@@ -43,6 +43,7 @@ Foam::wallDistance::wallDistance(const polyMesh& mesh, const dictionary& dict)
     mesh_(mesh),
     bruteForce_(readBruteForce(dict)),
     physicsReach_(0),
+    allBuilt_(false),
     nTreeQueries_(0),
     nListsBuilt_(0)
 {
@@ -302,7 +303,29 @@ Foam::wallDistance::cellCandidates
     {
         return &emptyList_;
     }
+    if (!allBuilt_)
+    {
+        buildAllCandidates(reach);
+        return cellCandidates(celli, reach);
+    }
     return buildCandidates(celli, reach);
+}
+
+
+void Foam::wallDistance::buildAllCandidates(const scalar reach) const
+{
+    // Every cell's list at the first query's reach, at once: built lazily,
+    // a few particles sweeping a large mesh would build a list in nearly
+    // every cell they enter, at many times the cost of their steps (issue
+    // 8: the cost per particle-step would grow with the mesh)
+    allBuilt_ = true;
+    for (label celli = 0; celli < mesh_.nCells(); ++celli)
+    {
+        if (cellReach_[celli] == 0)
+        {
+            buildCandidates(celli, reach);
+        }
+    }
 }
 
 
@@ -348,19 +371,19 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
     }
     const scalar r = max(reach, min(listGrowth*reach, cap));
 
-    // Every face within r of the box is within the sphere around its
-    // centre; the sphere test is the exact face::nearestPoint distance
+    // Every face within r of the box meets the box grown by r (the octree
+    // tests bounding boxes, then the fan's triangles: cheaper and, for a
+    // flat cell, tighter than a sphere around it)
     const point mid = 0.5*(lo + hi);
     const scalar slack = 1e-9*(diag + mag(mid)) + ROOTVSMALL;
-    const scalar radius = (0.5*diag + r)*(1 + 1e-9) + slack;
-    const labelList inSphere(tree_->findSphere(mid, sqr(radius)));
-
-    // Keep the faces whose bounding box and slab come within r of the box
     const point blo = lo - vector::uniform(r + slack);
     const point bhi = hi + vector::uniform(r + slack);
-    DynamicList<label> keep(inSphere.size());
-    DynamicList<scalar> order(inSphere.size());
-    for (const label i : inSphere)
+    const labelList inBox(tree_->findBox(treeBoundBox(blo, bhi)));
+
+    // Keep the faces whose bounding box and slab come within r of the box
+    DynamicList<label> keep(inBox.size());
+    DynamicList<scalar> order(inBox.size());
+    for (const label i : inBox)
     {
         const faceBound& b = bounds_[i];
         const scalar dx = max(max(b.lo.x() - bhi.x(), blo.x() - b.hi.x()), scalar(0));
@@ -410,11 +433,13 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
         list.lo = GREAT;
         list.hi = -GREAT;
         list.oneNormal = true;
+        bool planar = true;
         scalar slack = 0;
         for (const label i : list.faces)
         {
             const faceBound& b = bounds_[i];
             list.oneNormal = list.oneNormal && b.normal == list.normal;
+            planar = planar && b.planar;
             const scalar s = b.centre & list.normal;
             list.lo = min(list.lo, s);
             list.hi = max(list.hi, s);
@@ -426,6 +451,10 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
             }
             slack = max(slack, b.slack);
         }
+        list.thickness = list.hi - list.lo;
+        list.slack = slack;
+        list.flat =
+            list.oneNormal && planar && list.thickness <= 1e-9*diag;
         slack += 1e-10*mag(mid) + 1e-9*diag;
         list.lo -= slack;
         list.hi += slack;
@@ -462,6 +491,65 @@ void Foam::wallDistance::setDirection(nearestWall& result, const point& p)
     {
         result.direction = (p - result.nearest)/result.distance;
     }
+}
+
+
+bool Foam::wallDistance::nearestOnFlatWall
+(
+    const cellList& list,
+    const point& p,
+    const scalar reach,
+    nearestWall& result
+) const
+{
+    // Issue 8: on a flat wall the cell's first candidate (its own wall face)
+    // usually holds the foot of p; then no other face of the plane can be
+    // as near, and the other candidates need not be looked at.  A face j
+    // of the plane does not overlap face i, so its points are at least e
+    // (the foot's distance to the nearest edge line of i) from the foot
+    // along the plane, and at least h - thickness across it: further than
+    // h by more than the round-off of either distance (2 slack) when
+    // e^2 > (h + 2 slack)^2 - (h - thickness)^2, kept with a factor 2.
+    const label i = list.faces[0];
+    const faceBound& b = bounds_[i];
+    const face& f = wallFaces_[i];
+    const vector& n = b.normal;
+
+    scalar e2 = GREAT;
+    const label nPoints = f.size();
+    for (label k = 0; k < nPoints; ++k)
+    {
+        const point& v0 = points_[f[k]];
+        const vector edge = points_[f[f.fcIndex(k)]] - v0;
+        const scalar c = (edge ^ (p - v0)) & n;
+        if (c < 0)
+        {
+            return false;
+        }
+        e2 = min(e2, c*c/magSqr(edge));
+    }
+
+    // As the planar branch of faceDistance (bit for bit)
+    const scalar s = (p - b.centre) & n;
+    const scalar h = mag(s);
+
+    const scalar across = max(h - list.thickness, scalar(0));
+    const scalar margin = sqr(h + 2*list.slack) - sqr(across);
+    if (!(e2 > 2*margin))
+    {
+        return false;
+    }
+
+    result = nearestWall();
+    if (h <= reach)
+    {
+        result.found = true;
+        result.distance = h;
+        result.nearest = p - s*n;
+        result.patch = wallPatches_[i];
+        setDirection(result, p);
+    }
+    return true;
 }
 
 
@@ -594,6 +682,11 @@ Foam::wallDistance::nearestWall Foam::wallDistance::nearest
         if (list->faces.empty() || excluded(*list, p, reach))
         {
             return nearestWall();
+        }
+        nearestWall result;
+        if (list->flat && nearestOnFlatWall(*list, p, reach, result))
+        {
+            return result;
         }
         return nearestIn(list->faces, p, reach);
     }
@@ -751,6 +844,11 @@ Foam::wallDistance::nearestWall Foam::wallDistance::nearest
         if (excluded(*list, p, reach))
         {
             return nearestWall();
+        }
+        nearestWall result;
+        if (list->flat && nearestOnFlatWall(*list, p, reach, result))
+        {
+            return result;
         }
         return nearestIn(list->faces, p, reach);
     }

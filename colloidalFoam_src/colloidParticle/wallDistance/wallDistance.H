@@ -20,8 +20,8 @@ Description
     distance beyond which the caller needs nothing (the colloidal cutoff,
     the adsorption threshold; for contact the radius plus the displacement).
     Each mesh cell holds the wall faces within some reach of its bounding
-    box, found once with an octree over the wall faces and widened (x1.5)
-    when a query needs more; a particle queries only its cell's list, so a
+    box, found with an octree over the wall faces for every cell at the
+    first query (x1.5 its reach) and widened when a query needs more; a particle queries only its cell's list, so a
     cell far from every wall has an empty list and its particles do no wall
     work.  On the list, a face is tested exactly only when a cheap lower
     bound of its distance (its bounding box, and the slab holding its
@@ -110,6 +110,13 @@ private:
         //- True when every candidate's normal is exactly normal: a
         //  displacement with (d & normal) <= 0 approaches none of them
         bool oneNormal = false;
+        //- True when, moreover, the candidates are planar polygons of one
+        //  plane (a flat wall): see nearestOnFlatWall
+        bool flat = false;
+        //- Spread of the candidates' points along normal (round-off for a
+        //  flat wall) and the largest round-off allowance of their bounds
+        scalar thickness = 0;
+        scalar slack = 0;
         //- The faces, nearest to the cell centre first
         labelList faces;
     };
@@ -142,7 +149,8 @@ private:
         autoPtr<facePatch> patch_;
         autoPtr<faceTree> tree_;
 
-        //- Candidate faces of each cell (built on first use)
+        //- Candidate faces of each cell (built for every cell at the first
+        //  query, widened when a query needs more)
         mutable List<cellList> cells_;
 
         //- Compact copy of the reach of each cell's list (rounded down),
@@ -155,6 +163,9 @@ private:
 
         //- Largest reach asked of nearest() so far (the physics' reach)
         mutable scalar physicsReach_;
+
+        //- Whether the first query has built every cell's list
+        mutable bool allBuilt_;
 
         //- Statistics: queries answered by the octree, lists built
         mutable label nTreeQueries_;
@@ -196,6 +207,9 @@ private:
             const scalar reach
         ) const;
 
+        //- Build the list of every cell not yet built, at reach
+        void buildAllCandidates(const scalar reach) const;
+
         //- Build or widen the list of celli (see cellCandidates)
         const cellList* buildCandidates
         (
@@ -214,6 +228,19 @@ private:
 
         //- The faces whose bounding boxes meet the box around p (octree)
         labelList treeCandidates(const point& p, const scalar reach) const;
+
+        //- The nearest wall of a flat wall's list, decided by its first
+        //  face alone: true (and result set) when the foot of p lies inside
+        //  that face so far from its edges that every other coplanar face
+        //  is further than round-off can hide; false when the whole list
+        //  must be searched
+        bool nearestOnFlatWall
+        (
+            const cellList& list,
+            const point& p,
+            const scalar reach,
+            nearestWall& result
+        ) const;
 
         //- Nearest wall within reach over a list of face indices
         nearestWall nearestIn

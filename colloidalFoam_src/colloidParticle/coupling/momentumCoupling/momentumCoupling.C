@@ -24,7 +24,13 @@ Foam::momentumCoupling::momentumCoupling
 
 void Foam::momentumCoupling::reset()
 {
-    momentum_ = Zero;
+    // O(cells touched), not O(cells): a few particles on a large mesh
+    // would otherwise pay (and flush the cache) for every cell each step
+    for (const label celli : touched_)
+    {
+        momentum_[celli] = Zero;
+    }
+    touched_.clear();
 }
 
 

@@ -20,6 +20,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -38,6 +39,10 @@ class momentumCoupling
 
         //- Momentum given to the fluid in each cell this step [kg m/s]
         vectorField momentum_;
+
+        //- The cells given momentum since the last reset (each once, as
+        //  it left zero): reset() zeroes those only, not the whole mesh
+        DynamicList<label> touched_;
 
 
 public:
@@ -66,7 +71,12 @@ public:
         //- The fluid in celli gains momentum dP [kg m/s]
         void add(const label celli, const vector& dP)
         {
-            momentum_[celli] += dP;
+            vector& m = momentum_[celli];
+            if (m == vector::zero)
+            {
+                touched_.append(celli);
+            }
+            m += dP;
         }
 
         //- Explicit momentum source f = sum dP / (rho V Delta t) [m/s^2]
