@@ -1,5 +1,7 @@
 #include "colloidCloud.H"
+#include <algorithm>
 #include "fvMesh.H"
+#include "PstreamCombineReduceOps.H"
 #include "interpolationCellPoint.H"
 #include <cstdint>
 
@@ -220,14 +222,59 @@ void Foam::colloidCloud::findAdsorbedPatches()
 }
 
 
-void Foam::colloidCloud::checkCourant()
+namespace
 {
+    //- The step totals' combination: the largest Courant number (first),
+    //  sums of the rest
+    struct stepTotalsOp
+    {
+        void operator()(Foam::scalarList& x, const Foam::scalarList& y) const
+        {
+            x[0] = Foam::max(x[0], y[0]);
+            for (Foam::label k = 1; k < x.size(); ++k)
+            {
+                x[k] += y[k];
+            }
+        }
+    };
+}
+
+
+void Foam::colloidCloud::reduceStepTotals(const label nCollisions)
+{
+    // Every total of the step in one reduction (issue 8: on several ranks
+    // each reduction waits for the slowest): the particle Courant number,
+    // the collisions, the accounting's and the deposition's counts
+    constexpr label nAccounting = particleAccounting::nSums;
+    scalarList totals(2 + nAccounting + deposition_.nSums());
+    totals[0] = stepCourant_;
+    totals[1] = nCollisions;
+    const FixedList<scalar, nAccounting> counts
+    (
+        accounting_.localSums(size(), deposition_.localAdsorbed())
+    );
+    forAll(counts, k)
+    {
+        totals[2 + k] = counts[k];
+    }
+    deposition_.localSums(&totals[2 + nAccounting]);
+
+    combineReduce(totals, stepTotalsOp());
+
+    stepCollisions_ = label(totals[1] + 0.5);
+    accounting_.setSums(&totals[2]);
+    deposition_.setSums(&totals[2 + nAccounting]);
+    checkCourant(totals[0]);
+}
+
+
+void Foam::colloidCloud::checkCourant(const scalar Co)
+{
+    stepCourant_ = 0;
     if (warnedCourant_)
     {
         return;
     }
-    const scalar Co = returnReduce(stepCourant_, maxOp<scalar>());
-    stepCourant_ = 0;
     if (Co > 1)
     {
         warnedCourant_ = true;
@@ -288,20 +335,43 @@ void Foam::colloidCloud::pairForces()
 void Foam::colloidCloud::sortByCell()
 {
     const label nCells = mesh_.nCells();
-    cellStart_.setSize(nCells + 1);
-    cellStart_ = 0;
-    for (const colloidParticle& p : *this)
-    {
-        ++cellStart_[p.cell() + 1];
-    }
-    for (label celli = 0; celli < nCells; ++celli)
-    {
-        cellStart_[celli + 1] += cellStart_[celli];
-    }
     sorted_.setSize(size());
-    for (colloidParticle& p : *this)
+    if (8*size() < nCells)
     {
-        sorted_[cellStart_[p.cell()]++] = &p;
+        // Few particles on a large mesh: a comparison sort, O(N log N),
+        // instead of a pass over every cell
+        label k = 0;
+        for (colloidParticle& p : *this)
+        {
+            sorted_[k++] = &p;
+        }
+        std::stable_sort
+        (
+            sorted_.begin(),
+            sorted_.end(),
+            [](const colloidParticle* a, const colloidParticle* b)
+            {
+                return a->cell() < b->cell();
+            }
+        );
+    }
+    else
+    {
+        // Counting sort by cell (stable: the same order)
+        cellStart_.setSize(nCells + 1);
+        cellStart_ = 0;
+        for (const colloidParticle& p : *this)
+        {
+            ++cellStart_[p.cell() + 1];
+        }
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            cellStart_[celli + 1] += cellStart_[celli];
+        }
+        for (colloidParticle& p : *this)
+        {
+            sorted_[cellStart_[p.cell()]++] = &p;
+        }
     }
 
     // Copies in that order, allocated one after the other (contiguous in
@@ -372,7 +442,6 @@ void Foam::colloidCloud::move
     }
     colloidParticle::trackingData td(*this, *UInterp_, g);
     Cloud<colloidParticle>::move(*this, td, dt);
-    checkCourant();
 
     // SPEC 5
     label nCollisions = 0;
@@ -381,10 +450,8 @@ void Foam::colloidCloud::move
         nCollisions = collision_->collide(*this);
         accounting_.countCollisions(nCollisions);
     }
-    stepCollisions_ = returnReduce(nCollisions, sumOp<label>());
 
-    deposition_.update();
-    accounting_.update(size(), deposition_.localAdsorbed());
+    reduceStepTotals(nCollisions);
     accounting_.check("the end of the time step");
     deposition_.write(accounting_);
 }

@@ -180,13 +180,18 @@ class colloidCloud
         //  (SPEC 3.3) from the current positions
         void pairForces();
 
-        //- Relink the particles in the order of their cells (counting sort)
+        //- Relink the particles in the order of their cells (counting sort,
+        //  or a comparison sort for few particles on a large mesh)
         void sortByCell();
 
+        //- The step's totals over all processors in one reduction: the
+        //  particle Courant number, collisions, accounting, deposition
+        void reduceStepTotals(const label nCollisions);
+
         //- Warn (once) when a particle crossed more than a cell length in
-        //  the step: particle Courant number |U| dt / V_cell^(1/3) > 1
-        //  (the largest noted by noteCourant, over all processors)
-        void checkCourant();
+        //  the step: particle Courant number |U| dt / V_cell^(1/3) > 1,
+        //  Co the largest noted by noteCourant over all processors
+        void checkCourant(const scalar Co);
 
 
 public:

@@ -47,6 +47,13 @@ Foam::colloidParticle::wallState Foam::colloidParticle::probeWall
     const wallDistance::nearestWall w =
         cloud.walls().nearest(*this, cloud.wallReach(radius()));
     h_ = w.distance - radius();
+    if (!w.found)
+    {
+        // Beyond the reach of every wall term: no force, no slope, no
+        // correction (most particles: nothing more to evaluate)
+        Fc_ = Zero;
+        return wall;
+    }
     wall.F = cloud.colloidalForce(h_, radius());
     Fc_ = wall.F*w.direction;
     wall.n = w.direction;
@@ -55,10 +62,7 @@ Foam::colloidParticle::wallState Foam::colloidParticle::probeWall
     {
         wall.dFdh = cloud.colloidal().slope(h_, radius());
     }
-    if (w.found)
-    {
-        wall.lambda = cloud.hydrodynamics().at(h_, radius());
-    }
+    wall.lambda = cloud.hydrodynamics().at(h_, radius());
     return wall;
 }
 

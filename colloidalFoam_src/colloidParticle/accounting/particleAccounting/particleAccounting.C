@@ -99,14 +99,37 @@ void Foam::particleAccounting::update
     const label nAdsorbed
 )
 {
-    labelList local({nParticles, nAdsorbed, exitedLocal_, collisionsLocal_});
-    Pstream::listCombineGather(local, plusEqOp<label>());
-    Pstream::listCombineScatter(local);
+    scalarList sums(localSums(nParticles, nAdsorbed));
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    setSums(sums.cdata());
+}
 
-    inDomain_ = local[0];
-    adsorbed_ = local[1];
-    exited_ = exitedBefore_ + local[2];
-    collisions_ = collisionsBefore_ + local[3];
+
+Foam::FixedList<Foam::scalar, Foam::particleAccounting::nSums>
+Foam::particleAccounting::localSums
+(
+    const label nParticles,
+    const label nAdsorbed
+) const
+{
+    // Counts as scalars (exact below 2^53) to travel with other sums
+    return FixedList<scalar, nSums>
+    ({
+        scalar(nParticles),
+        scalar(nAdsorbed),
+        scalar(exitedLocal_),
+        scalar(collisionsLocal_)
+    });
+}
+
+
+void Foam::particleAccounting::setSums(const scalar* sums)
+{
+    inDomain_ = label(sums[0] + 0.5);
+    adsorbed_ = label(sums[1] + 0.5);
+    exited_ = exitedBefore_ + label(sums[2] + 0.5);
+    collisions_ = collisionsBefore_ + label(sums[3] + 0.5);
 }
 
 

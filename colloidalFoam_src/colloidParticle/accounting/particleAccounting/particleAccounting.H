@@ -26,6 +26,7 @@ SourceFiles
 #define particleAccounting_H
 
 #include "polyMesh.H"
+#include "FixedList.H"
 
 namespace Foam
 {
@@ -94,6 +95,18 @@ public:
             //- Gather the totals of all processors from this processor's
             //  particle and adsorbed-particle counts
             void update(const label nParticles, const label nAdsorbed);
+
+            //- This processor's counts to be summed over the processors
+            //  (update() in two halves, for one reduction with others)
+            static constexpr label nSums = 4;
+            FixedList<scalar, nSums> localSums
+            (
+                const label nParticles,
+                const label nAdsorbed
+            ) const;
+
+            //- Take the totals from those sums over all processors
+            void setSums(const scalar* sums);
 
         // Totals (all processors, as of the last update)
 

@@ -73,15 +73,29 @@ void Foam::depositionTable::add(const label patchi, const scalar a)
 
 void Foam::depositionTable::update()
 {
-    // Per wall patch: number and projected area pi a^2 of adsorbed particles
-    const label n = wallPatches_.size();
-    scalarField sums(2*n);
-    SubField<scalar>(sums, n, 0) = localCounts_;
-    SubField<scalar>(sums, n, n) = localAreas_;
-
+    scalarField sums(nSums());
+    localSums(sums.data());
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
+    setSums(sums.cdata());
+}
 
+
+void Foam::depositionTable::localSums(scalar* sums) const
+{
+    // Per wall patch: number and projected area pi a^2 of adsorbed particles
+    const label n = counts_.size();
+    for (label i = 0; i < n; ++i)
+    {
+        sums[i] = localCounts_[i];
+        sums[n + i] = localAreas_[i];
+    }
+}
+
+
+void Foam::depositionTable::setSums(const scalar* sums)
+{
+    const label n = counts_.size();
     forAll(counts_, i)
     {
         counts_[i] = label(sums[i] + 0.5);

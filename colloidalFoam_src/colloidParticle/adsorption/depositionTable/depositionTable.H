@@ -94,6 +94,14 @@ public:
         //- Gather the per-patch counts and coverage of all processors
         void update();
 
+        //- This processor's per-patch counts then areas, to be summed over
+        //  the processors (update() in two halves, for one reduction)
+        label nSums() const { return 2*counts_.size(); }
+        void localSums(scalar* sums) const;
+
+        //- Take the counts and coverage from those sums over all processors
+        void setSums(const scalar* sums);
+
         //- Append the row of the current time (master)
         void write(const particleAccounting& accounting);
 };
