@@ -21,8 +21,13 @@ over the ranks, that the solvers print ("Cloud move CPU", after the warm-up
 steps: no start-up, fluid, Courant number or output in it), minus that of
 the same run with no particles (building the flow interpolation, O(cells)),
 divided by N; also given: the minimum over the repeats, the least disturbed
-by a busy machine.  The fluid solve's cost per step is from ``ExecutionTime``.  The wall faces grow 16x on the fine mesh (16x the cells
-across the channel, so particles cross as many cells per step).
+by a busy machine.  The fluid solve's cost per step is from ``ExecutionTime``.
+The wall faces grow 16x on the fine mesh (16x the cells across the channel,
+so particles cross as many cells per step).  That mesh (192,000 cells) no
+longer fits the processor's caches and TLB, which every tracker pays for in
+time per particle-step (stock's grows 2-3.5x); `instructions()` (``pycolloid
+bench --instructions``) counts the instructions of the cloud's steps under
+callgrind instead, the cost free of those effects.
 
 `bench()` returns a :class:`BenchReport` (``.text()``, ``.to_json()``).
 """
@@ -49,7 +54,8 @@ import numpy as np
 
 from pycolloid.errors import PycolloidError, SolverError
 
-__all__ = ["BenchReport", "BenchRun", "bench", "bench_case", "measure", "seed_particles"]
+__all__ = ["BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
+           "measure", "seed_particles"]
 
 SCENE = Path(__file__).resolve().parent.parent / "cases" / "micro1" / "scene.toml"
 CLOUD = "colloidCloud"
@@ -216,12 +222,9 @@ def measure(case_dir: Path, solver: str, n_procs: int = 1, warmup: int = 2, log_
 
     ``solver_dir`` holds bin/ and lib/ of a snapshot of the build (see `snapshot_build`).
     """
-    from pycolloid.foamenv import describe_failure, runtime_env
+    from pycolloid.foamenv import describe_failure
 
-    env = runtime_env()
-    if solver_dir is not None:
-        env["PATH"] = os.pathsep.join([str(solver_dir / "bin"), env["PATH"]])
-        env["LD_LIBRARY_PATH"] = os.pathsep.join([str(solver_dir / "lib"), env["LD_LIBRARY_PATH"]])
+    env = _solver_env(solver_dir)
     args = [solver] if n_procs == 1 else ["mpirun", "-np", str(n_procs), solver, "-parallel"]
     started = time.perf_counter()
     proc = subprocess.run(args, cwd=case_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -241,6 +244,124 @@ def measure(case_dir: Path, solver: str, n_procs: int = 1, warmup: int = 2, log_
     else:
         per_step = (times[-1] - times[warmup - 1]) / (len(times) - warmup)
     return per_step, times[0], counts[-1] if counts else -1, wall
+
+
+def _solver_env(solver_dir: Path | None) -> dict[str, str]:
+    """The OpenFOAM run-time environment, with a snapshot of the build first on the paths."""
+    from pycolloid.foamenv import runtime_env
+
+    env = runtime_env()
+    if solver_dir is not None:
+        env["PATH"] = os.pathsep.join([str(solver_dir / "bin"), env["PATH"]])
+        env["LD_LIBRARY_PATH"] = os.pathsep.join([str(solver_dir / "lib"), env["LD_LIBRARY_PATH"]])
+    return env
+
+
+# --------------------------------------------------------------------------
+# Instruction counts (callgrind): the cost without the machine's caches
+# --------------------------------------------------------------------------
+
+# The function each solver's cloud step is (callgrind collects inside it only)
+CLOUD_STEP = {"colloidalFoam": "Foam::colloidCloud::move*", "stockParticleFoam": "Foam::solidParticleCloud::move*"}
+_TOTALS = re.compile(r"^(?:totals|summary):\s*(\d+)", re.MULTILINE)
+
+
+def count_instructions(case_dir: Path, solver: str, steps: int, solver_dir: Path | None = None) -> int:
+    """Instructions executed by the cloud moves of the first ``steps`` time steps (serial, callgrind).
+
+    Machine-independent: a mesh larger than the cache or the TLB costs
+    more time per particle-step on every tracker, not more instructions.
+    Two runs of different lengths give the cost of the steps between.
+    """
+    from pycolloid.foamenv import describe_failure
+
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        raise PycolloidError("instruction counts need valgrind (callgrind): apt-get install valgrind")
+    step = CLOUD_STEP.get(solver)
+    if step is None:
+        raise PycolloidError(f"instruction counts of {solver!r}: accepted: {', '.join(CLOUD_STEP)}")
+    case_dir = Path(case_dir)
+    _set_entry(case_dir / "system" / "controlDict", "endTime", repr(steps * _dt(case_dir)))
+    out = case_dir / f"callgrind.{solver}.{steps}"
+    args = [valgrind, "--tool=callgrind", f"--toggle-collect={step}", f"--callgrind-out-file={out}", solver]
+    proc = subprocess.run(args, cwd=case_dir, env=_solver_env(solver_dir), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, errors="replace", check=False)
+    (case_dir / f"log.callgrind.{solver}.{steps}").write_text(proc.stdout)
+    if proc.returncode != 0 or _FATAL.search(proc.stdout):
+        raise SolverError(describe_failure(args, proc.returncode, proc.stdout, case_dir))
+    match = _TOTALS.search(out.read_text(errors="replace")) if out.exists() else None
+    out.unlink(missing_ok=True)
+    if match is None:
+        raise SolverError(f"{case_dir}: callgrind wrote no instruction total (see log.callgrind.{solver}.{steps})")
+    return int(match.group(1))
+
+
+@dataclass
+class InstructionCount:
+    """Instructions per particle-step of one tracker on one mesh (the steps after the warm-up)."""
+
+    variant: str
+    mesh: str
+    n_particles: int
+    steps: int
+    per_step: float  # instructions per cloud step after the warm-up, N particles
+    per_step_empty: float  # the same with no particles
+
+    @property
+    def per_particle_step(self) -> float:
+        return (self.per_step - self.per_step_empty) / self.n_particles
+
+
+def instructions(n_particles: int = 10000, steps: int = 10, warmup: int = 2, refine: int | None = None,
+                 work_dir: Path | None = None, say: Say = print) -> list[InstructionCount]:
+    """Instructions per particle-step of colloidal, plain and stock on the base and the fine mesh (serial)."""
+    from pycolloid import build as build_module
+
+    build_module.build(say=lambda msg: None)
+    root = Path(work_dir) if work_dir else Path(tempfile.mkdtemp(prefix="pycolloid-instr-"))
+    root.mkdir(parents=True, exist_ok=True)
+    solver_dir = snapshot_build(root / ".solver")
+    meshes = {"base": 1, "fine": refine or REFINE["fine"]}
+    results = []
+    for mesh, r in meshes.items():
+        for variant in VARIANTS:
+            written_as = "plain" if variant == "plain" else "colloidal"
+            per = []
+            for n in (n_particles, 0):
+                case = root / f"{mesh}-n{n}-{written_as}"
+                if not case.exists():
+                    bench_case(case, n, written_as, r, steps=warmup + steps)
+                # The steps after the warm-up (start-up, list building and the first sort in it)
+                counts = [count_instructions(case, SOLVERS[variant], k, solver_dir) for k in (warmup, warmup + steps)]
+                per.append((counts[1] - counts[0]) / steps)
+            results.append(InstructionCount(variant, mesh, n_particles, steps, per[0], per[1]))
+            say(f"{mesh:>4} {variant:>9}: {results[-1].per_particle_step:8.0f} instructions per particle-step")
+    if work_dir is None:
+        shutil.rmtree(root, ignore_errors=True)
+    return results
+
+
+def instruction_report(quick: bool = False, work_dir: Path | None = None, say: Say = print) -> tuple[str, str]:
+    """`pycolloid bench --instructions`: (JSON, table) of the instructions per particle-step and their growth."""
+    n, refine = (1000, 4) if quick else (10000, REFINE["fine"])
+    counts = instructions(n_particles=n, steps=5 if quick else 10, refine=refine, work_dir=work_dir, say=say)
+    per = {(c.variant, c.mesh): c.per_particle_step for c in counts}
+    growth = {v: per[(v, "fine")] / per[(v, "base")] for v in VARIANTS}
+    ratios = {mesh: {"colloidal_over_stock": per[("colloidal", mesh)] / per[("stock", mesh)],
+                     "plain_over_stock": per[("plain", mesh)] / per[("stock", mesh)]} for mesh in ("base", "fine")}
+    data = {"n_particles": n, "wall_faces_ratio": refine, "machine": {**_machine(), **_source_state()},
+            "counts": [{**asdict(c), "per_particle_step": c.per_particle_step} for c in counts],
+            "growth_with_wall_faces": growth, "ratios": ratios}
+    lines = [f"pycolloid bench --instructions: {SCENE.parent.name}, {n} particles, serial, callgrind "
+             f"(instructions per particle-step: cloud step with N minus with none, over N)", "",
+             f"{'mesh':>4} | {'colloidal':>9} {'plain':>7} {'stock':>7} | {'col/stk':>7} {'pln/stk':>7}"]
+    for mesh in ("base", "fine"):
+        lines.append(f"{mesh:>4} | {per[('colloidal', mesh)]:>9.0f} {per[('plain', mesh)]:>7.0f} "
+                     f"{per[('stock', mesh)]:>7.0f} | {ratios[mesh]['colloidal_over_stock']:>7.2f} "
+                     f"{ratios[mesh]['plain_over_stock']:>7.2f}")
+    lines += ["", f"growth with wall faces x{refine}: " + ", ".join(f"{v} {g:.2f}x" for v, g in growth.items())]
+    return json.dumps(_finite(data), indent=2), "\n".join(lines)
 
 
 @dataclass

@@ -269,9 +269,12 @@ def _is_study(path: Path) -> bool:
               help="Also write the JSON report to this file.")
 @click.option("--keep", "work_dir", type=click.Path(path_type=Path), default=None,
               help="Write the cases (and their logs) here and keep them.")
+@click.option("--instructions", is_flag=True,
+              help="Instead: instructions per particle-step under callgrind (valgrind), serial, 10^4 particles "
+                   "(quick: 10^3, 4x wall faces) -- the cost without the machine's caches.")
 @user_errors
 def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | None, out_file: Path | None,
-          work_dir: Path | None) -> None:
+          work_dir: Path | None, instructions: bool) -> None:
     """Particle-steps per second of colloidalFoam beside OpenFOAM's stock solidParticle tracking.
 
     Microchannel case 1 with 10^3, 10^4, 10^5 seeded particles in a frozen
@@ -281,9 +284,17 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
     medians.
     """
     from pycolloid.bench import bench as run_bench
+    from pycolloid.bench import instruction_report
 
     procs = [int(p) for p in n_procs] or [1, 2]
     say = (lambda msg: click.echo(msg, err=True)) if as_json else click.echo
+    if instructions:
+        text, table = instruction_report(quick=quick, work_dir=work_dir, say=say)
+        if out_file is not None:
+            out_file.parent.mkdir(parents=True, exist_ok=True)
+            out_file.write_text(text + "\n")
+        click.echo(text if as_json else table)
+        return
     report = run_bench(procs, quick=quick, repeats=repeats, work_dir=work_dir, keep=work_dir is not None, say=say)
     text = report.to_json()
     if out_file is not None:

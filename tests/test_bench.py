@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -80,3 +81,22 @@ def test_quick_bench_reports_every_configuration(solver: Path, tmp_path: Path) -
     text = (case / "constant" / "particleProperties").read_text()
     assert "rhop            1050;" in text or "rhop            1050.0;" in text
     assert (case / "log.stock.0").read_text().count("Cloud: particles") > 0
+
+
+@pytest.mark.solver
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="needs valgrind (callgrind); .ci/run installs it")
+def test_instruction_counts_grow_with_the_steps_and_the_particles(solver: Path, tmp_path: Path) -> None:
+    """`bench --instructions`: callgrind counts each solver's cloud moves, and only those."""
+    counts = {}
+    for n in (0, 200):
+        case = bench.bench_case(tmp_path / f"n{n}", n, "plain", steps=6)
+        for name in ("colloidalFoam", "stockParticleFoam"):
+            for steps in (2, 6):
+                counts[(name, n, steps)] = bench.count_instructions(case, name, steps)
+    for name in ("colloidalFoam", "stockParticleFoam"):
+        per_step = {n: (counts[(name, n, 6)] - counts[(name, n, 2)]) / 4 for n in (0, 200)}
+        # The particles' work: hundreds to thousands of instructions per particle-step on top of the empty step
+        per_particle_step = (per_step[200] - per_step[0]) / 200
+        assert 300 < per_particle_step < 20000, (name, per_particle_step)
+    with pytest.raises(bench.PycolloidError, match="accepted: colloidalFoam, stockParticleFoam"):
+        bench.count_instructions(tmp_path / "n0", "icoFoam", 2)

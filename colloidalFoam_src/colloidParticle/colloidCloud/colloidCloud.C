@@ -127,6 +127,7 @@ Foam::colloidCloud::colloidCloud
             )
         )
     ),
+    reachExpected_(false),
     sortInterval_(particleProperties_.getOrDefault<label>("sortInterval", 10)),
     sortMin_(particleProperties_.getOrDefault<label>("sortMin", 1000))
 {
@@ -334,6 +335,21 @@ void Foam::colloidCloud::pairForces()
 
 void Foam::colloidCloud::sortByCell()
 {
+    // Nearly in order still (few particles changed cell, or they are far
+    // apart in the cell numbering): the copying would cost more than the
+    // order gains
+    label descents = 0;
+    label previous = -1;
+    for (const colloidParticle& p : *this)
+    {
+        descents += p.cell() < previous;
+        previous = p.cell();
+    }
+    if (32*descents <= size())
+    {
+        return;
+    }
+
     const label nCells = mesh_.nCells();
     sorted_.setSize(size());
     if (8*size() < nCells)
@@ -412,6 +428,25 @@ void Foam::colloidCloud::move
     )
     {
         sortByCell();
+    }
+
+    // Issue 8: the wall search's cell lists, built at the first query, for
+    // the reach of these particles' queries (force range; contact: radius
+    // plus a step's displacement), not widened one query at a time
+    if (!reachExpected_ && size())
+    {
+        scalar reach = 0;
+        for (const colloidParticle& p : *this)
+        {
+            const scalar a = p.radius();
+            reach = max(reach, a + mag(p.U())*dt);
+            if (needsWalls_)
+            {
+                reach = max(reach, wallReach(a));
+            }
+        }
+        walls_.expectReach(reach);
+        reachExpected_ = true;
     }
 
     // SPEC 7: new particles enter at the start of the step

@@ -149,6 +149,9 @@ class colloidCloud
         const bool needsWalls_;
         const scalar reachPerRadius_;
 
+        //- Whether the wall search was told the particles' reach
+        bool reachExpected_;
+
         //- Particles are put in the order of their cells every this many
         //  time steps (0: never), when there are at least sortMin_ on the
         //  processor (particleProperties sortInterval, sortMin)

@@ -44,6 +44,7 @@ Foam::wallDistance::wallDistance(const polyMesh& mesh, const dictionary& dict)
     bruteForce_(readBruteForce(dict)),
     physicsReach_(0),
     allBuilt_(false),
+    expectedReach_(0),
     nTreeQueries_(0),
     nListsBuilt_(0)
 {
@@ -369,7 +370,8 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
     {
         return nullptr;
     }
-    const scalar r = max(reach, min(listGrowth*reach, cap));
+    const scalar r =
+        max(reach, min(max(listGrowth*reach, expectedReach_), cap));
 
     // Every face within r of the box meets the box grown by r (the octree
     // tests bounding boxes, then the fan's triangles: cheaper and, for a
@@ -656,6 +658,12 @@ bool Foam::wallDistance::contactIn
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::wallDistance::expectReach(const scalar r)
+{
+    expectedReach_ = max(expectedReach_, listGrowth*r);
+}
+
 
 Foam::wallDistance::nearestWall Foam::wallDistance::nearest
 (

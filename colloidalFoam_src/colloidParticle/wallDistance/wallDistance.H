@@ -25,7 +25,10 @@ Description
     cell far from every wall has an empty list and its particles do no wall
     work.  On the list, a face is tested exactly only when a cheap lower
     bound of its distance (its bounding box, and the slab holding its
-    triangle fan) does not exclude it.  Reaches beyond twice the cell's
+    triangle fan) does not exclude it; on a flat wall (the list's faces
+    planar, coplanar, one normal) the cell's own face decides alone when
+    the foot of the centre lies inside it clear of its edges (no other
+    face of the plane can then be as near).  Reaches beyond twice the cell's
     diagonal and the physics reach (a displacement of several cells per
     step) go to the octree for that query alone.  Ties are broken by the
     lowest face index, so every result is bit-identical to the brute-force
@@ -167,6 +170,9 @@ private:
         //- Whether the first query has built every cell's list
         mutable bool allBuilt_;
 
+        //- Least reach of a list (expectReach)
+        scalar expectedReach_;
+
         //- Statistics: queries answered by the octree, lists built
         mutable label nTreeQueries_;
         mutable label nListsBuilt_;
@@ -293,6 +299,11 @@ public:
 
         //- Cell lists built (or widened) so far
         label nListsBuilt() const { return nListsBuilt_; }
+
+        //- Build the cell lists for queries of reach up to r (the caller's
+        //  estimate, e.g. from its particles' sizes and speeds) at least:
+        //  lists widened one query at a time cost a search each
+        void expectReach(const scalar r);
 
         //- Nearest wall point to p within a centre distance reach (found is
         //  false, distance GREAT, when no wall is that close).  celli, the

@@ -19,7 +19,12 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
         )
     ),
     particleParticle_(dict.getOrDefault<bool>("particleParticle", false)),
-    decayLength_(GREAT)
+    decayLength_(GREAT),
+    active_
+    (
+        vanDerWaals_->active() || doubleLayer_->active()
+     || hydrophobic_->active()
+    )
 {
     if
     (

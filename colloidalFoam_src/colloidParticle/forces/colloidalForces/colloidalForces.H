@@ -72,6 +72,10 @@ class colloidalForces
         //  model has one)
         scalar decayLength_;
 
+        //- Whether any model is not `none` (asked per particle sub-step:
+        //  kept, not three virtual calls each time)
+        bool active_;
+
 
     // Private Member Functions
 
@@ -105,12 +109,7 @@ public:
         scalar decayLength() const { return decayLength_; }
 
         //- False when every model is `none`
-        bool active() const
-        {
-            return
-                vanDerWaals_->active() || doubleLayer_->active()
-             || hydrophobic_->active();
-        }
+        bool active() const { return active_; }
 
         //- Colloidal force magnitude (positive repulsive) on a sphere of
         //  radius a at separation h: VdW + EDL + hydrophobic, zero outside
