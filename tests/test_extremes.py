@@ -6,7 +6,9 @@ in the colloidal range of two walls in a corner; 100,000 particles; no force
 limit given (the default of docs/particleProperties.md); a particle Courant
 number above 1 (a warning, and the result unchanged); an empty cloud; the
 end time between two writes.  (Overlapping particles at the start are
-refused by scene validation: tests/test_scene_validation.py.)
+refused by scene validation: tests/test_scene_validation.py.)  Also: a
+solved flow that changes reaches the particles, a frozen one is interpolated
+once (issue 8).
 """
 
 from __future__ import annotations
@@ -208,3 +210,28 @@ def test_the_end_time_between_two_writes(solver: Path, tmp_path: Path) -> None:
     assert_sound(case, 1)
     series = read_series(case)
     assert series is not None and series["time"][-1] == pytest.approx(1.0) and series["inDomain"][-1] == 1
+
+
+def developing_channel(frozen: bool) -> dict[str, Any]:
+    """A 2 mm channel, the fluid at rest at t = 0 and 0.02 m/s through the inlet; a sphere at rest mid-gap."""
+    return {
+        "geometry": {"kind": "channel", "lengths": [2e-3, 3e-4, 2e-4]},
+        "mesh": {"cells": [20, 6, 2]},
+        "fluid": {"nu": 0.9e-6, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0], "inlet_velocity": 0.02,
+                  "frozen": frozen},
+        "particles": {"rho_p": 1050.0, "list": [{"position": [0.5e-3, 1.5e-4, 1e-4], "diameter": D}]},
+        "run": {"dt": 1e-4, "end_time": 0.02, "write_control": "runTime", "write_interval": 0.02},
+    }
+
+
+def test_the_particles_see_a_solved_flow_change_and_a_frozen_one_not(solver: Path, tmp_path: Path) -> None:
+    """The cell-to-point interpolation of U is built once for a frozen flow (issue 8) but again every
+    step the flow is solved: the fluid at rest at t = 0 starts moving at the first solve, and the
+    particle follows it (a stale interpolation of the resting fluid would hold it at rest)."""
+    moving = written(run(developing_channel(False), tmp_path / "solved"))[-1]
+    frozen = written(run(developing_channel(True), tmp_path / "frozen"))[-1]
+    assert len(moving) == len(frozen) == 1
+    assert moving.U[0, 0] > 0.01  # carried at nearly the mid-gap speed (1.5 x 0.02 m/s for a developed profile)
+    assert moving.positions[0, 0] > 0.5e-3 + 1e-4  # moved > 0.1 mm in 0.02 s
+    assert np.all(frozen.U[0] == 0)  # the frozen fluid at rest: never set moving
+    assert np.allclose(frozen.positions[0], [0.5e-3, 1.5e-4, 1e-4], rtol=0, atol=1e-15)
