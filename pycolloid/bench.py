@@ -52,6 +52,7 @@ from typing import Any
 
 import numpy as np
 
+from pycolloid import physics
 from pycolloid.errors import PycolloidError, SolverError
 
 __all__ = ["BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
@@ -101,13 +102,8 @@ def seed_particles(n: int, lengths: Sequence[float], diameter: float, u_mean: fl
             redo = np.unique(pairs[:, 1])
             x[redo] = lo + (hi - lo) * rng.random((len(redo), 3))
     u = np.zeros((n, 3))
-    u[:, 0] = poiseuille(x[:, 1], gap, u_mean)
+    u[:, 0] = physics.poiseuille_profile(x[:, 1], gap, u_mean)
     return np.column_stack([x, np.full(n, diameter), u])
-
-
-def poiseuille(y: np.ndarray, gap: float, u_mean: float) -> np.ndarray:
-    """Plane Poiseuille profile with mean u_mean between walls at y = 0 and y = gap."""
-    return 6.0 * u_mean * y * (gap - y) / gap**2
 
 
 def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, n_procs: int = 1,
@@ -133,6 +129,8 @@ def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, 
     data.pop("injection", None)
     dt = float(data["run"]["dt"])
     data["run"] = {"dt": dt, "end_time": steps * dt, "write_control": "timeStep", "write_interval": 10 * steps + 10}
+    # The developed flow, written by the scene (fluid.profile) and, unless measured, never solved
+    data["fluid"] = {**data["fluid"], "profile": "poiseuille", "frozen": not fluid}
     if variant == "plain":
         data["physics"] = {"collision": "none", "coupling": "oneWay", "van_der_waals": "none",
                            "double_layer": "none", "adsorption": False}
@@ -150,7 +148,7 @@ def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, 
         data["particles"]["file"] = str(cloud_file)
         write_case(Scene.from_dict(data, source=str(SCENE)), case_dir, force=True)
 
-    _freeze(case_dir, cells, lengths, u_mean, fluid)
+    _set_entry(case_dir / "system" / "controlDict", "runTimeModifiable", "false")  # no file monitoring
     run_tool(["blockMesh"], case_dir, "blockMesh")
     if n_procs > 1:
         run_tool(["decomposePar", "-force"], case_dir, "decomposePar")
@@ -163,25 +161,6 @@ def _set_entry(path: Path, key: str, value: str) -> None:
     pattern = re.compile(rf"^{re.escape(key)}\s+[^;]*;", re.MULTILINE)
     text = pattern.sub(f"{key} {value};", text, count=1) if pattern.search(text) else text + f"\n{key} {value};\n"
     path.write_text(text)
-
-
-def _freeze(case_dir: Path, cells: Sequence[int], lengths: Sequence[float], u_mean: float, fluid: bool) -> None:
-    """Poiseuille flow in 0/U, solveFluid false, no file monitoring."""
-    nx, ny, nz = cells
-    gap = float(lengths[1])
-    yc = (np.arange(ny) + 0.5) * gap / ny
-    ux = np.tile(np.repeat(poiseuille(yc, gap, u_mean), nx), nz)  # blockMesh order: x fastest, then y, z
-    rows = "\n".join(f"({float(u)!r} 0 0)" for u in ux)
-    u_path = case_dir / "0" / "U"
-    text = u_path.read_text()
-    new, count = re.subn(r"^internalField\s+uniform\s*\([^)]*\)\s*;",
-                         lambda _: f"internalField   nonuniform List<vector>\n{len(ux)}\n(\n{rows}\n)\n;",
-                         text, count=1, flags=re.MULTILINE)
-    if count != 1:
-        raise PycolloidError(f"{u_path}: no 'internalField uniform (...)' to replace")
-    u_path.write_text(new)
-    _set_entry(case_dir / "constant" / "particleProperties", "solveFluid", "true" if fluid else "false")
-    _set_entry(case_dir / "system" / "controlDict", "runTimeModifiable", "false")
 
 
 # --------------------------------------------------------------------------

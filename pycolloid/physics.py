@@ -1431,6 +1431,12 @@ def _distance_along_wall(x: ArrayLike) -> FloatArray:
     return arr
 
 
+def poiseuille_profile(y: ArrayLike, gap: float, mean_velocity: float) -> Floats:
+    """Plane Poiseuille velocity u(y) = 6 U_mean (y/G)(1 - y/G) [m/s], y from the wall at y = 0 to G."""
+    y = np.asarray(y, dtype=float)
+    return 6.0 * mean_velocity * y * (gap - y) / _positive("gap", gap) ** 2
+
+
 def poiseuille_wall_shear_rate(mean_velocity: float, gap: float) -> float:
     """Wall shear rate gamma = 6 U_mean / gap [1/s] of plane Poiseuille flow.
 

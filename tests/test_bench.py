@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pycolloid import bench
+from pycolloid import bench, physics
 
 
 def test_seeded_particles_are_clear_of_the_walls_and_each_other() -> None:
@@ -33,8 +33,8 @@ def test_seeded_particles_are_clear_of_the_walls_and_each_other() -> None:
     from scipy.spatial import cKDTree
 
     assert len(cKDTree(x).query_pairs(d)) == 0
-    assert np.allclose(u[:, 0], bench.poiseuille(x[:, 1], lengths[1], 0.02)) and np.all(u[:, 1:] == 0)
-    assert bench.poiseuille(np.array([lengths[1] / 2]), lengths[1], 0.02)[0] == pytest.approx(0.03)
+    assert np.allclose(u[:, 0], physics.poiseuille_profile(x[:, 1], lengths[1], 0.02)) and np.all(u[:, 1:] == 0)
+    assert physics.poiseuille_profile(np.array([lengths[1] / 2]), lengths[1], 0.02)[0] == pytest.approx(0.03)
 
 
 @pytest.mark.solver

@@ -45,11 +45,11 @@ def test_poiseuille_profile_and_layer_flow() -> None:
     G, U = 0.3e-3, 5e-4
     assert leveque.layer_flow(0.0, G, G, U) == pytest.approx(U * G, rel=1e-12)
     y0, y1 = 1e-6, 40e-6
-    quad = integrate.quad(lambda y: float(leveque.poiseuille(y, G, U)), y0, y1)[0]
+    quad = integrate.quad(lambda y: float(physics.poiseuille_profile(y, G, U)), y0, y1)[0]
     assert leveque.layer_flow(y0, y1, G, U) == pytest.approx(quad, rel=1e-10)
     # Wall shear rate 6U/G
     eps = 1e-9
-    assert float(leveque.poiseuille(eps, G, U)) / eps == pytest.approx(physics.poiseuille_wall_shear_rate(U, G), rel=1e-5)
+    assert float(physics.poiseuille_profile(eps, G, U)) / eps == pytest.approx(physics.poiseuille_wall_shear_rate(U, G), rel=1e-5)
 
 
 def test_leveque_deposit_is_the_integral_of_the_flux() -> None:
@@ -208,12 +208,12 @@ def test_poiseuille_profile_at_the_cell_and_inlet_face_centres(solver: Path, tmp
     u = _values(U["internalField"])
     G, Um = 0.3e-3, 5e-4
     assert u.shape == cells.shape == (42, 3)
-    assert np.allclose(u[:, 0], leveque.poiseuille(cells[:, 1], G, Um), rtol=1e-9, atol=0)
+    assert np.allclose(u[:, 0], physics.poiseuille_profile(cells[:, 1], G, Um), rtol=1e-9, atol=0)
     assert np.all(u[:, 1:] == 0)
     faces = _values(C["boundaryField"]["inlet"]["value"])
     inlet = _values(U["boundaryField"]["inlet"]["value"])
     assert inlet.shape == faces.shape == (14, 3)
-    assert np.allclose(inlet[:, 0], leveque.poiseuille(faces[:, 1], G, Um), rtol=1e-9, atol=0)
+    assert np.allclose(inlet[:, 0], physics.poiseuille_profile(faces[:, 1], G, Um), rtol=1e-9, atol=0)
 
 
 # --------------------------------------------------------------------------

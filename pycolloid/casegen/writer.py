@@ -24,7 +24,7 @@ import jinja2
 import numpy as np
 
 import pycolloid
-from pycolloid import foamfile
+from pycolloid import foamfile, physics
 from pycolloid.errors import PycolloidError
 from pycolloid.scene import Patch, Scene
 
@@ -237,11 +237,6 @@ def cell_edges(n: int, length: float, ratio: float) -> np.ndarray:
     return length * (1 - step ** np.arange(n + 1)) / (1 - step**n)
 
 
-def poiseuille_profile(y: np.ndarray, gap: float, mean_velocity: float) -> np.ndarray:
-    """Plane Poiseuille u(y) = 6 U (y/G)(1 - y/G), y from the bottom wall."""
-    return 6.0 * mean_velocity * y * (gap - y) / gap**2
-
-
 def _flow(scene: Scene) -> dict[str, str]:
     """The U entries that depend on fluid.profile: internalField, and the inlet's value."""
     fluid = scene.fluid
@@ -251,7 +246,7 @@ def _flow(scene: Scene) -> dict[str, str]:
     nx, ny, nz = scene.mesh.cells
     gap = scene.geometry.lengths[1]
     edges = cell_edges(ny, gap, scene.mesh.grading[1])
-    u = poiseuille_profile(0.5 * (edges[1:] + edges[:-1]), gap, float(np.linalg.norm(fluid.inlet_velocity)))
+    u = physics.poiseuille_profile(0.5 * (edges[1:] + edges[:-1]), gap, float(np.linalg.norm(fluid.inlet_velocity)))
     rows = [f"({float(v)!r} 0 0)" for v in u]
     # blockMesh numbers cells x fastest, then y, then z; the inlet (x min) faces y fastest, then z
     internal = "\n".join(row for _ in range(nz) for row in rows for _ in range(nx))

@@ -109,12 +109,6 @@ LAYER_MIN = 2.0  # injected layer top / delta(L)
 # --------------------------------------------------------------------------
 
 
-def poiseuille(y: Any, gap: float, mean_velocity: float) -> np.ndarray:
-    """Plane Poiseuille profile u(y) = 6 U (y/G)(1 - y/G) between walls at y = 0 and y = G."""
-    y = np.asarray(y, dtype=float)
-    return 6.0 * mean_velocity * y * (gap - y) / gap**2
-
-
 def layer_flow(y0: float, y1: float, gap: float, mean_velocity: float) -> float:
     """∫ u dy over y0 .. y1 [m²/s] of the Poiseuille profile: the flow rate per unit width of a layer."""
     def F(y: float) -> float:
@@ -252,7 +246,7 @@ def continuum_deposited(x: Any, *, D: float, gap: float, mean_velocity: float, r
     # The zero-flux top: beyond the layer's spreading (a layer reaching beyond 20 δ(x_max) is unbounded)
     top = min(gap - radius, layer_top + 5 * thickness_max, radius + 20 * thickness_max)
     y = radius + dy * np.arange(int(math.ceil((top - radius) / dy)) + 1)
-    u = poiseuille(y, gap, mean_velocity)
+    u = physics.poiseuille_profile(y, gap, mean_velocity)
     n_start = np.where(y <= layer_top * (1 + 1e-12), n_inf, 0.0)
     n_start[0] = 0.0
     grid = np.unique(np.concatenate([np.geomspace(flat[0] * 1e-6, flat[-1], steps), flat]))
