@@ -19,7 +19,7 @@ Description
 #include "fvCFD.H"
 #include "pisoControl.H"
 #include "colloidCloud.H"
-#include <ctime>
+#include "moveCpu.H"
 
 int main(int argc, char *argv[])
 {
@@ -56,15 +56,11 @@ int main(int argc, char *argv[])
 
         // Particles move through the flow of the previous step: injection,
         // tracking, collisions, deposition and accounting (SPEC 2-8)
-        // CPU seconds of the cloud's step, summed over the ranks (what
-        // `pycolloid bench` divides by the particle-steps)
-        const std::clock_t moveStart = std::clock();
-        // The flow changes only when it is solved
-        cloud.move(U, g.value(), solveFluid);
-        const scalar moveCpu = returnReduce
+        // (the flow changes only when it is solved); its CPU seconds, summed
+        // over the ranks, are what `pycolloid bench` reads
+        const scalar moveCpu = summedCpuSeconds
         (
-            scalar(std::clock() - moveStart)/CLOCKS_PER_SEC,
-            sumOp<scalar>()
+            [&]() { cloud.move(U, g.value(), solveFluid); }
         );
 
         if (solveFluid)
@@ -75,7 +71,7 @@ int main(int argc, char *argv[])
         runTime.write();
 
         cloud.report();
-        Info<< "Cloud move CPU: " << moveCpu << " s" << nl;
+        printMoveCpu(moveCpu);
         runTime.printExecutionTime(Info);
     }
 

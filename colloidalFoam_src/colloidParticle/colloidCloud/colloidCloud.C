@@ -470,10 +470,9 @@ void Foam::colloidCloud::move
 
     // The cell-to-point interpolation of the flow, O(cells): rebuilt only
     // when the flow changed (a frozen flow builds it once)
-    if (flowChanged || !UInterp_ || UInterpField_ != &U)
+    if (flowChanged || !UInterp_ || &UInterp_->psi() != &U)
     {
         UInterp_.reset(new interpolationCellPoint<vector>(U));
-        UInterpField_ = &U;
     }
     colloidParticle::trackingData td(*this, *UInterp_, g);
     Cloud<colloidParticle>::move(*this, td, dt);

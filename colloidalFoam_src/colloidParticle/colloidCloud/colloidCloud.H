@@ -164,7 +164,6 @@ class colloidCloud
         //- The interpolation of the flow of the last move(): O(cells) to
         //  build, kept while the flow is frozen
         autoPtr<interpolationCellPoint<vector>> UInterp_;
-        const volVectorField* UInterpField_ = nullptr;
         labelList cellStart_;
 
 

@@ -192,18 +192,21 @@ inline bool Foam::wallDistance::footInside
 (
     const face& f,
     const vector& n,
-    const point& p
+    const point& p,
+    const scalar clearanceSqr
 ) const
 {
     // Left of every edge seen along the normal (the points of an OpenFOAM
     // face turn anticlockwise about it): inside the face, or, for a
-    // non-convex face, inside its kernel (then the fan is used)
+    // non-convex face, inside its kernel (then the fan is used).  The
+    // distance to an edge's line is c/|edge|, c = ((v1 - v0) ^ (p - v0)).n
     const label nPoints = f.size();
     for (label k = 0; k < nPoints; ++k)
     {
         const point& v0 = points_[f[k]];
-        const point& v1 = points_[f[f.fcIndex(k)]];
-        if ((((v1 - v0) ^ (p - v0)) & n) < 0)
+        const vector edge = points_[f[f.fcIndex(k)]] - v0;
+        const scalar c = (edge ^ (p - v0)) & n;
+        if (c < 0 || (clearanceSqr > 0 && c*c < clearanceSqr*magSqr(edge)))
         {
             return false;
         }
@@ -514,22 +517,7 @@ bool Foam::wallDistance::nearestOnFlatWall
     // e^2 > (h + 2 slack)^2 - (h - thickness)^2, kept with a factor 2.
     const label i = list.faces[0];
     const faceBound& b = bounds_[i];
-    const face& f = wallFaces_[i];
     const vector& n = b.normal;
-
-    scalar e2 = GREAT;
-    const label nPoints = f.size();
-    for (label k = 0; k < nPoints; ++k)
-    {
-        const point& v0 = points_[f[k]];
-        const vector edge = points_[f[f.fcIndex(k)]] - v0;
-        const scalar c = (edge ^ (p - v0)) & n;
-        if (c < 0)
-        {
-            return false;
-        }
-        e2 = min(e2, c*c/magSqr(edge));
-    }
 
     // As the planar branch of faceDistance (bit for bit)
     const scalar s = (p - b.centre) & n;
@@ -537,7 +525,7 @@ bool Foam::wallDistance::nearestOnFlatWall
 
     const scalar across = max(h - list.thickness, scalar(0));
     const scalar margin = sqr(h + 2*list.slack) - sqr(across);
-    if (!(e2 > 2*margin))
+    if (!footInside(wallFaces_[i], n, p, 2*margin + ROOTVSMALL))
     {
         return false;
     }

@@ -184,12 +184,14 @@ private:
         void prepare();
 
         //- Whether the foot of p on the plane of face f (unit normal n)
-        //  lies inside it
+        //  lies inside it, and (clearanceSqr > 0) further than
+        //  sqrt(clearanceSqr) from the line of every edge
         inline bool footInside
         (
             const face& f,
             const vector& n,
-            const point& p
+            const point& p,
+            const scalar clearanceSqr = 0
         ) const;
 
         //- Exact distance and nearest point of face i: the foot on its

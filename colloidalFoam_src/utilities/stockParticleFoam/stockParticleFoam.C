@@ -22,7 +22,7 @@ Description
 #include "fvCFD.H"
 #include "solidParticleCloud.H"
 #include "clockValue.H"
-#include <ctime>
+#include "moveCpu.H"
 
 int main(int argc, char *argv[])
 {
@@ -98,13 +98,7 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         const clockValue start(true);
-        const std::clock_t moveStart = std::clock();
-        particles.move(g);
-        const scalar moveCpu = returnReduce
-        (
-            scalar(std::clock() - moveStart)/CLOCKS_PER_SEC,
-            sumOp<scalar>()
-        );
+        const scalar moveCpu = summedCpuSeconds([&]() { particles.move(g); });
         double seconds = start.elapsed();
         reduce(seconds, maxOp<double>());
         moveSeconds += seconds;
@@ -112,8 +106,8 @@ int main(int argc, char *argv[])
         Info<< "Cloud: particles "
             << returnReduce(particles.size(), sumOp<label>())
             << " move " << seconds << " s (total " << moveSeconds << " s)"
-            << nl
-            << "Cloud move CPU: " << moveCpu << " s" << nl;
+            << nl;
+        printMoveCpu(moveCpu);
 
         runTime.write();
         runTime.printExecutionTime(Info);
