@@ -3,7 +3,7 @@ PYTHON ?= python3
 PIP    ?= $(PYTHON) -m pip
 PYTEST_ARGS ?=
 
-.PHONY: setup solver demo test verify bench clean-build
+.PHONY: setup solver valgrind demo test verify bench clean-build
 
 # Python package and its dependencies (editable: the solver sources live beside it)
 setup:
@@ -19,8 +19,15 @@ demo: solver
 	pycolloid run runs/default
 	pycolloid plot runs/default
 
+# valgrind (callgrind): `pycolloid bench --instructions` and its test.  Installed with apt-get as root.
+valgrind:
+	@command -v valgrind >/dev/null || { [ "$$(id -u)" = 0 ] && export DEBIAN_FRONTEND=noninteractive && \
+	  { apt-get install -y -q valgrind >/dev/null 2>&1 || \
+	    { apt-get update -q >/dev/null 2>&1 && apt-get install -y -q valgrind >/dev/null 2>&1; }; }; } || \
+	  { echo "valgrind is needed (make test, pycolloid bench --instructions): sudo apt-get install valgrind" >&2; exit 1; }
+
 # Set-up, then the whole test suite
-test: solver
+test: solver valgrind
 	$(PYTHON) -m pytest -q $(PYTEST_ARGS)
 
 verify: solver

@@ -201,28 +201,36 @@ def measure(case_dir: Path, solver: str, n_procs: int = 1, warmup: int = 2, log_
 
     ``solver_dir`` holds bin/ and lib/ of a snapshot of the build (see `snapshot_build`).
     """
-    from pycolloid.foamenv import describe_failure
-
-    env = _solver_env(solver_dir)
     args = [solver] if n_procs == 1 else ["mpirun", "-np", str(n_procs), solver, "-parallel"]
     started = time.perf_counter()
-    proc = subprocess.run(args, cwd=case_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, errors="replace", check=False)
+    log = _run_solver(args, case_dir, solver_dir, f"log.{log_name or solver}")
     wall = time.perf_counter() - started
-    (case_dir / f"log.{log_name or solver}").write_text(proc.stdout)
-    if proc.returncode != 0 or _FATAL.search(proc.stdout):
-        raise SolverError(describe_failure(args, proc.returncode, proc.stdout, case_dir))
-    times = [float(t) for t in _EXECUTION.findall(proc.stdout)]
-    counts = [int(c) for c in _PARTICLES.findall(proc.stdout)]
+    times = [float(t) for t in _EXECUTION.findall(log)]
+    counts = [int(c) for c in _PARTICLES.findall(log)]
     if len(times) < warmup + 2:
         raise SolverError(f"{case_dir}: {solver} printed {len(times)} ExecutionTime lines; need >= {warmup + 2}")
-    moves = [float(t) for t in _MOVE_CPU.findall(proc.stdout)]
-    if cloud_only and len(moves) == len(times):
+    moves = [float(t) for t in _MOVE_CPU.findall(log)]
+    if cloud_only:
         # The cloud's own CPU time (all ranks): no fluid, I/O or start-up in it
+        if len(moves) != len(times):
+            raise SolverError(f"{case_dir}: {solver} printed {len(moves)} 'Cloud move CPU' lines for "
+                              f"{len(times)} time steps")
         per_step = statistics.fmean(moves[warmup:])
     else:
         per_step = (times[-1] - times[warmup - 1]) / (len(times) - warmup)
     return per_step, times[0], counts[-1] if counts else -1, wall
+
+
+def _run_solver(args: list[str], case_dir: Path, solver_dir: Path | None, log_name: str) -> str:
+    """Run a solver command in the case with the snapshot's binaries first; its output, also kept in log_name."""
+    from pycolloid.foamenv import describe_failure
+
+    proc = subprocess.run(args, cwd=case_dir, env=_solver_env(solver_dir), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, errors="replace", check=False)
+    (Path(case_dir) / log_name).write_text(proc.stdout)
+    if proc.returncode != 0 or _FATAL.search(proc.stdout):
+        raise SolverError(describe_failure(args, proc.returncode, proc.stdout, Path(case_dir)))
+    return proc.stdout
 
 
 def _solver_env(solver_dir: Path | None) -> dict[str, str]:
@@ -252,8 +260,6 @@ def count_instructions(case_dir: Path, solver: str, steps: int, solver_dir: Path
     more time per particle-step on every tracker, not more instructions.
     Two runs of different lengths give the cost of the steps between.
     """
-    from pycolloid.foamenv import describe_failure
-
     valgrind = shutil.which("valgrind")
     if valgrind is None:
         raise PycolloidError("instruction counts need valgrind (callgrind): apt-get install valgrind")
@@ -264,11 +270,7 @@ def count_instructions(case_dir: Path, solver: str, steps: int, solver_dir: Path
     _set_entry(case_dir / "system" / "controlDict", "endTime", repr(steps * _dt(case_dir)))
     out = case_dir / f"callgrind.{solver}.{steps}"
     args = [valgrind, "--tool=callgrind", f"--toggle-collect={step}", f"--callgrind-out-file={out}", solver]
-    proc = subprocess.run(args, cwd=case_dir, env=_solver_env(solver_dir), stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, errors="replace", check=False)
-    (case_dir / f"log.callgrind.{solver}.{steps}").write_text(proc.stdout)
-    if proc.returncode != 0 or _FATAL.search(proc.stdout):
-        raise SolverError(describe_failure(args, proc.returncode, proc.stdout, case_dir))
+    _run_solver(args, case_dir, solver_dir, f"log.callgrind.{solver}.{steps}")
     match = _TOTALS.search(out.read_text(errors="replace")) if out.exists() else None
     out.unlink(missing_ok=True)
     if match is None:

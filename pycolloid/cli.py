@@ -290,17 +290,13 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
     say = (lambda msg: click.echo(msg, err=True)) if as_json else click.echo
     if instructions:
         text, table = instruction_report(quick=quick, work_dir=work_dir, say=say)
-        if out_file is not None:
-            out_file.parent.mkdir(parents=True, exist_ok=True)
-            out_file.write_text(text + "\n")
-        click.echo(text if as_json else table)
-        return
-    report = run_bench(procs, quick=quick, repeats=repeats, work_dir=work_dir, keep=work_dir is not None, say=say)
-    text = report.to_json()
+    else:
+        report = run_bench(procs, quick=quick, repeats=repeats, work_dir=work_dir, keep=work_dir is not None, say=say)
+        text, table = report.to_json(), report.text()
     if out_file is not None:
         out_file.parent.mkdir(parents=True, exist_ok=True)
         out_file.write_text(text + "\n")
-    click.echo(text if as_json else report.text())
+    click.echo(text if as_json else table)
 
 
 # --------------------------------------------------------------------------- #

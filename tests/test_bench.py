@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 import math
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -84,7 +83,6 @@ def test_quick_bench_reports_every_configuration(solver: Path, tmp_path: Path) -
 
 
 @pytest.mark.solver
-@pytest.mark.skipif(shutil.which("valgrind") is None, reason="needs valgrind (callgrind); .ci/run installs it")
 def test_instruction_counts_grow_with_the_steps_and_the_particles(solver: Path, tmp_path: Path) -> None:
     """`bench --instructions`: callgrind counts each solver's cloud moves, and only those."""
     counts = {}

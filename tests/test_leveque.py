@@ -132,7 +132,9 @@ def test_design_of_the_shipped_scene() -> None:
     flux = lambda x: float(physics.leveque_flux(x, des.n_inf, des.D, des.shear))  # noqa: E731
     last = des.width * window * integrate.quad(flux, 0.8 * L, 0.9 * L)[0]
     assert last == pytest.approx(des.expected_captures(window) * (0.9 ** (2 / 3) - 0.8 ** (2 / 3)), rel=1e-9)
-    assert 1 / math.sqrt(last) == pytest.approx(0.0255, rel=0.02)  # the counting error quoted in the report
+    # ... so that three standard errors of its count (the error the report gives per bin) fit well inside
+    # the 10 % tolerance: a design with too few captures fails here
+    assert leveque.SIGMAS * float(leveque.poisson_error(last)) < 0.8 * leveque.TOLERANCE
 
 
 # --------------------------------------------------------------------------
