@@ -38,7 +38,9 @@ Foam::colloidParticle::wallState Foam::colloidParticle::probeWall
     colloidCloud& cloud
 )
 {
-    wallState wall;
+    wallValid_ = 1;
+    wall_ = wallState();
+    wallState& wall = wall_;
     if (!cloud.needsWallDistance())
     {
         return wall;
@@ -350,7 +352,7 @@ bool Foam::colloidParticle::move
     scalar maxFraction = 1;
     if (cloud.subStepping() || brownian)
     {
-        wall = probeWall(cloud);
+        wall = wallValid_ ? wall_ : probeWall(cloud);
         if (cloud.subStepping())
         {
             maxFraction = subStepFraction
@@ -502,6 +504,7 @@ void Foam::colloidParticle::hitWallPatch(colloidCloud& cloud, trackingData&)
 
 void Foam::colloidParticle::transformProperties(const tensor& T)
 {
+    wallValid_ = 0;
     particle::transformProperties(T);
     U_ = transform(T, U_);
     Fc_ = transform(T, Fc_);
@@ -510,5 +513,6 @@ void Foam::colloidParticle::transformProperties(const tensor& T)
 
 void Foam::colloidParticle::transformProperties(const vector& separation)
 {
+    wallValid_ = 0;
     particle::transformProperties(separation);
 }

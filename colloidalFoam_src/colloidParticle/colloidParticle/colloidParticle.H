@@ -42,6 +42,23 @@ class colloidParticle
 :
     public particle
 {
+    // Private Types
+
+        //- The nearest wall as the forces see it at the particle's position
+        struct wallState
+        {
+            //- Patch of the nearest wall (-1 when none within reach)
+            label patch = -1;
+            //- Unit vector from the wall to the centre (zero when none)
+            vector n = Zero;
+            //- Colloidal force along n [N] (positive repulsive) and dF/dh
+            scalar F = 0;
+            scalar dFdh = 0;
+            //- Hydrodynamic wall corrections (issue 10)
+            wallHydrodynamicsModel::corrections lambda;
+        };
+
+
     // Private Data (kept contiguous, written raw for parallel transfer)
 
         //- Diameter [m]
@@ -79,25 +96,19 @@ class colloidParticle
         //  draws; travels with the particle, is not written)
         label subStep_;
 
+        //- The nearest wall the last probe found, and whether the particle
+        //  is still where it looked (1) or has been created, transferred or
+        //  transformed since (0): a step starts where the last one ended,
+        //  so its first probe would repeat the last one (issue 8)
+        wallState wall_;
+        label wallValid_;
+
 
     // Private Member Functions
 
         //- Velocity change of a wall collision, Eqs. 4.46 and 4.48
         void collideWithWall(const vector& nw, const colloidCloud& cloud);
 
-        //- The nearest wall as the forces see it at the particle's position
-        struct wallState
-        {
-            //- Patch of the nearest wall (-1 when none within reach)
-            label patch = -1;
-            //- Unit vector from the wall to the centre (zero when none)
-            vector n = Zero;
-            //- Colloidal force along n [N] (positive repulsive) and dF/dh
-            scalar F = 0;
-            scalar dFdh = 0;
-            //- Hydrodynamic wall corrections (issue 10)
-            wallHydrodynamicsModel::corrections lambda;
-        };
 
         //- What a velocity update found at the particle's new position
         struct updateResult

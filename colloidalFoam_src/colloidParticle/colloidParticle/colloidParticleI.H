@@ -44,7 +44,9 @@ inline Foam::colloidParticle::colloidParticle
     kickEnd_(0),
     adsorbed_(0),
     adsorbedPatch_(-1),
-    subStep_(0)
+    subStep_(0),
+    wall_(),
+    wallValid_(0)
 {}
 
 

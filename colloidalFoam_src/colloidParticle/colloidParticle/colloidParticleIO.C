@@ -28,7 +28,9 @@ Foam::colloidParticle::colloidParticle
     kickEnd_(0),
     adsorbed_(0),
     adsorbedPatch_(-1),
-    subStep_(0)
+    subStep_(0),
+    wall_(),
+    wallValid_(0)
 {
     if (readFields)
     {
@@ -41,6 +43,9 @@ Foam::colloidParticle::colloidParticle
         {
             is.read(reinterpret_cast<char*>(&d_), sizeofFields);
         }
+        // Probed again where it arrives: its position is now computed in
+        // the coordinates of another cell (as in a serial run)
+        wallValid_ = 0;
     }
 
     is.check(FUNCTION_NAME);

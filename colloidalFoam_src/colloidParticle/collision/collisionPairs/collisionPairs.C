@@ -45,9 +45,10 @@ void Foam::collisionPairs::sortKeys(const std::uint64_t maxKey) const
     }
 
     // LSD radix sort, as many passes as maxKey needs; digits of about
-    // log2(n) bits keep the counting arrays no larger than the data
+    // log2(n) bits keep the counting arrays no larger than the data, and
+    // at most 11 bits keep the 2^bits places a pass writes to in the cache
     int bits = 8;
-    while (bits < 16 && (std::size_t(1) << (bits + 1)) <= n)
+    while (bits < 11 && (std::size_t(1) << (bits + 1)) <= n)
     {
         ++bits;
     }
@@ -166,10 +167,21 @@ void Foam::collisionPairs::overlapping
     keys_.push_back(~std::uint64_t(0));
     order_.push_back(-1);
 
-    auto test = [&](const label i, const label j)
+    xSorted_.resize(n);
+    dSorted_.resize(n);
+    for (label k = 0; k < n; ++k)
     {
-        if (overlap(x[i], x[j], d[i], d[j]))
+        xSorted_[k] = x[order_[k]];
+        dSorted_[k] = d[order_[k]];
+    }
+
+    // Places k, l in key order
+    auto test = [&](const std::size_t k, const std::size_t l)
+    {
+        if (overlap(xSorted_[k], xSorted_[l], dSorted_[k], dSorted_[l]))
         {
+            const label i = order_[k];
+            const label j = order_[l];
             pairs.append(labelPair(min(i, j), max(i, j)));
         }
     };
@@ -194,10 +206,9 @@ void Foam::collisionPairs::overlapping
         for (std::size_t k = 0; k < m; ++k)
         {
             const std::uint64_t key = keys[k];
-            const label i = order_[k];
-            for (std::size_t j = k + 1; keys[j] <= key + nx + 1; ++j)
+            for (std::size_t l = k + 1; keys[l] <= key + nx + 1; ++l)
             {
-                test(i, order_[j]);
+                test(k, l);
             }
             const std::uint64_t first = key + nxy - nx - 1;
             const std::uint64_t last = key + nxy + nx + 1;
@@ -205,9 +216,9 @@ void Foam::collisionPairs::overlapping
             {
                 ++c;
             }
-            for (std::size_t j = c; keys[j] <= last; ++j)
+            for (std::size_t l = c; keys[l] <= last; ++l)
             {
-                test(i, order_[j]);
+                test(k, l);
             }
         }
         Foam::sort(pairs);
@@ -217,11 +228,10 @@ void Foam::collisionPairs::overlapping
     for (std::size_t k = 0; k < m; ++k)
     {
         const std::uint64_t key = keys[k];
-        const label i = order_[k];
 
-        for (std::size_t j = k + 1; keys[j] <= key + 1; ++j)
+        for (std::size_t l = k + 1; keys[l] <= key + 1; ++l)
         {
-            test(i, order_[j]);
+            test(k, l);
         }
 
         for (int r = 0; r < 4; ++r)
@@ -233,9 +243,9 @@ void Foam::collisionPairs::overlapping
             {
                 ++c;
             }
-            for (std::size_t j = c; keys[j] <= last; ++j)
+            for (std::size_t l = c; keys[l] <= last; ++l)
             {
-                test(i, order_[j]);
+                test(k, l);
             }
         }
     }

@@ -53,6 +53,11 @@ class collisionPairs
         mutable std::vector<label> order_, orderTmp_;
         mutable std::vector<label> counts_;
 
+        //- Centres and diameters in key order (the scans read them in
+        //  sequence, not one cache miss per neighbour)
+        mutable std::vector<point> xSorted_;
+        mutable std::vector<scalar> dSorted_;
+
 
     // Private Member Functions
 

@@ -84,9 +84,10 @@ Foam::label Foam::collisionModels::hardSphere::collide
     pairNeighbours& nb = neighbours_;
     nb.gather(cloud, true, 0, bruteForce_);
 
-    // In order of global ids, on velocity copies of both particles of a
-    // pair (also of another processor's); a cross pair is collided by both
-    // processors alike and counted by that of its first (lower id) particle
+    // In order of global ids, on the velocities of both particles of a
+    // pair (a local particle's own, another processor's copy); a cross
+    // pair is collided by both processors alike and counted by that of its
+    // first (lower id) particle
     label nCollisions = 0;
     for (const labelPair& ij : nb.pairs())
     {
@@ -103,11 +104,6 @@ Foam::label Foam::collisionModels::hardSphere::collide
                 ++nCollisions;
             }
         }
-    }
-
-    for (label i = 0; i < nb.nLocal(); ++i)
-    {
-        nb.local(i).U() = nb.U(i);
     }
 
     return nCollisions;

@@ -135,12 +135,20 @@ void Foam::pairNeighbours::exchange(const scalar reach)
                 sent.append(i);
             }
         }
+        List<vector> U(sent.size());
+        labelList origProc(sent.size());
+        labelList origId(sent.size());
+        forAll(sent, k)
+        {
+            const colloidParticle& p = *local_[sent[k]];
+            U[k] = p.U();
+            origProc[k] = p.origProc();
+            origId[k] = p.origId();
+        }
         UOPstream os(proci, bufs);
         os  << UIndirectList<point>(x_, sent)
             << UIndirectList<scalar>(d_, sent)
-            << UIndirectList<vector>(U_, sent)
-            << UIndirectList<label>(origProc_, sent)
-            << UIndirectList<label>(origId_, sent);
+            << U << origProc << origId;
     }
     bufs.finishedSends();
 
@@ -158,9 +166,9 @@ void Foam::pairNeighbours::exchange(const scalar reach)
         is >> x >> d >> U >> origProc >> origId;
         x_.append(x);
         d_.append(d);
-        U_.append(U);
-        origProc_.append(origProc);
-        origId_.append(origId);
+        remoteU_.append(U);
+        remoteOrigProc_.append(origProc);
+        remoteOrigId_.append(origId);
     }
 }
 
@@ -176,27 +184,27 @@ void Foam::pairNeighbours::gather
 )
 {
     // Buffers kept between steps: no allocation per step once warm
-    local_.clear();
-    d_.clear();
-    U_.clear();
-    origProc_.clear();
-    origId_.clear();
-    tets_.clear();
+    local_.setSize(cloud.size());
+    d_.setSize(cloud.size());
+    tets_.setSize(cloud.size());
+    remoteU_.clear();
+    remoteOrigProc_.clear();
+    remoteOrigId_.clear();
+    label n = 0;
     for (colloidParticle& p : cloud)
     {
         if (!mobileOnly || !p.adsorbed())
         {
-            local_.append(&p);
-            d_.append(p.d());
-            U_.append(p.U());
-            origProc_.append(p.origProc());
-            origId_.append(p.origId());
-            tets_.append
-            (
-                tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()}
-            );
+            local_[n] = &p;
+            d_[n] = p.d();
+            tets_[n] =
+                tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()};
+            ++n;
         }
     }
+    local_.setSize(n);
+    d_.setSize(n);
+    tets_.setSize(n);
     centres();
 
     if (debug)

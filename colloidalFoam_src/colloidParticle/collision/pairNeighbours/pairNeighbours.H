@@ -57,13 +57,18 @@ class pairNeighbours
         //- This processor's particles taking part
         DynamicList<colloidParticle*> local_;
 
-        //- Centres, diameters, velocities and global ids: the local
-        //  particles first, then the copies received from other processors
+        //- Centres and diameters: the local particles first, then the
+        //  copies received from other processors
         DynamicList<point> x_;
         DynamicList<scalar> d_;
-        DynamicList<vector> U_;
-        DynamicList<label> origProc_;
-        DynamicList<label> origId_;
+
+        //- Velocities and global ids of the received copies (a local
+        //  particle's are read from it: only pairs need them, and a copy
+        //  of every particle's, written back after, cost two passes over
+        //  the cloud per step)
+        DynamicList<vector> remoteU_;
+        DynamicList<label> remoteOrigProc_;
+        DynamicList<label> remoteOrigId_;
 
         //- The pairs, ordered and sorted by global ids
         DynamicList<labelPair> pairs_;
@@ -129,18 +134,34 @@ public:
 
         const point& x(const label i) const { return x_[i]; }
         scalar d(const label i) const { return d_[i]; }
-        const vector& U(const label i) const { return U_[i]; }
-        vector& U(const label i) { return U_[i]; }
+
+        //- Velocity: the local particle's own (a change is the particle's),
+        //  or the received copy's
+        inline vector& U(const label i);
 
         //- Global id: origProc in the high, origId in the low 32 bits
-        std::uint64_t id(const label i) const
-        {
-            return
-                (std::uint64_t(std::uint32_t(origProc_[i])) << 32)
-              | std::uint64_t(std::uint32_t(origId_[i]));
-        }
+        inline std::uint64_t id(const label i) const;
 };
 
 } // End namespace Foam
+
+#include "colloidParticle.H"
+
+inline Foam::vector& Foam::pairNeighbours::U(const label i)
+{
+    const label n = local_.size();
+    return i < n ? local_[i]->U() : remoteU_[i - n];
+}
+
+
+inline std::uint64_t Foam::pairNeighbours::id(const label i) const
+{
+    const label n = local_.size();
+    const label proc = i < n ? local_[i]->origProc() : remoteOrigProc_[i - n];
+    const label id = i < n ? local_[i]->origId() : remoteOrigId_[i - n];
+    return
+        (std::uint64_t(std::uint32_t(proc)) << 32)
+      | std::uint64_t(std::uint32_t(id));
+}
 
 #endif
