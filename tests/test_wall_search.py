@@ -26,6 +26,7 @@ import pytest
 from pycolloid import foamfile
 from pycolloid.casegen import write_case
 from pycolloid.foamenv import run_tool
+from pycolloid.polymesh import split_patch_faces, wall_patches
 from pycolloid.scene import Scene
 
 CLOUD = "colloidCloud"
@@ -72,7 +73,8 @@ def wall_triangles(case: Path) -> np.ndarray:
         assert isinstance(name, str)
         if d["type"] != "wall":
             continue
-        quads = points[faces[int(d["startFace"]) : int(d["startFace"]) + int(d["nFaces"])]]  # (F, 4, 3)
+        start = int(d["startFace"])
+        quads = points[np.asarray(faces[start : start + int(d["nFaces"])], dtype=int)]  # (F, 4, 3)
         mean = quads.mean(axis=1)
         nxt = np.roll(quads, -1, axis=1)
         area = np.linalg.norm(np.cross(quads - mean[:, None], nxt - mean[:, None]), axis=2)  # 2 x triangle areas
@@ -154,7 +156,8 @@ def write_cloud(case: Path, x: np.ndarray, d: np.ndarray, u: np.ndarray) -> None
     foamfile.write_lagrangian_field(cloud / "origProcId", np.zeros(n, dtype=int), foam_class="labelField")
 
 
-def make_case(root: Path, name: str, scene: dict[str, Any], vertices: np.ndarray | None) -> Path:
+def make_case(root: Path, name: str, scene: dict[str, Any], vertices: np.ndarray | None, split: int = 1) -> Path:
+    """Write and mesh a case; ``split`` > 1 splits every wall face into split x split faces (cells unchanged)."""
     case = root / name
     write_case(Scene.from_dict(scene), case)
     if vertices is not None:
@@ -165,6 +168,7 @@ def make_case(root: Path, name: str, scene: dict[str, Any], vertices: np.ndarray
         assert n == 1
         path.write_text(text)
     run_tool(["blockMesh"], case, "blockMesh")
+    split_patch_faces(case, wall_patches(case), split)
     return case
 
 
@@ -187,11 +191,11 @@ def result(case: Path, time: str) -> dict[str, np.ndarray]:
 
 
 def pair(tmp_path: Path, name: str, scene: dict[str, Any], vertices: np.ndarray | None, key: str,
-         cloud: tuple[np.ndarray, np.ndarray, np.ndarray]) -> tuple[Path, Path]:
+         cloud: tuple[np.ndarray, np.ndarray, np.ndarray], split: int = 1) -> tuple[Path, Path]:
     """The same case twice: key cells and key bruteForce."""
     cases = []
     for search in ("cells", "bruteForce"):
-        case = make_case(tmp_path, f"{name}-{search}", scene, vertices)
+        case = make_case(tmp_path, f"{name}-{search}", scene, vertices, split)
         write_cloud(case, *cloud)
         with_search(case, key, search)
         solve(case)
@@ -199,9 +203,13 @@ def pair(tmp_path: Path, name: str, scene: dict[str, Any], vertices: np.ndarray 
     return cases[0], cases[1]
 
 
+# cells, grading, hex vertices (None: the box), wall faces split k x k.  "split": each wall-adjacent cell
+# is a polyhedron with 9 coplanar wall faces (side faces of 4 + 2 points); the flat-wall shortcut scans
+# them for the one holding the foot of the centre.
 MESHES = {
-    "graded": ([9, 7, 6], [8.0, 0.2, 3.0], None),
-    "skewed": ([7, 6, 5], [1.0, 1.0, 1.0], skewed_vertices()),
+    "graded": ([9, 7, 6], [8.0, 0.2, 3.0], None, 1),
+    "skewed": ([7, 6, 5], [1.0, 1.0, 1.0], skewed_vertices(), 1),
+    "split": ([6, 5, 4], [3.0, 0.3, 1.0], None, 3),
 }
 
 
@@ -214,12 +222,12 @@ MESHES = {
 @pytest.mark.parametrize("mesh", list(MESHES))
 def test_nearest_wall_is_brute_force_and_exact(solver: Path, tmp_path: Path, mesh: str) -> None:
     """Random centres at rest, one step: h and Fc of the cell search = brute force = NumPy."""
-    cells, grading, vertices = MESHES[mesh]
+    cells, grading, vertices, split = MESHES[mesh]
     hexv = vertices if vertices is not None else UNIT * L
     rng = np.random.default_rng(11)
     x = trilinear(hexv, rng.uniform(0.003, 0.997, (6000, 3)))
 
-    probe = make_case(tmp_path, "probe", box_scene(cells, grading, 1, sub_stepping=False), vertices)
+    probe = make_case(tmp_path, "probe", box_scene(cells, grading, 1, sub_stepping=False), vertices, split)
     tri = wall_triangles(probe)
     dist0, _, _ = nearest_wall(x, tri)
     x = x[dist0 > 0.51 * D][:3000]  # surfaces clear of the walls
@@ -230,7 +238,7 @@ def test_nearest_wall_is_brute_force_and_exact(solver: Path, tmp_path: Path, mes
 
     scene = box_scene(cells, grading, 1, sub_stepping=False)
     cells_case, brute_case = pair(tmp_path, mesh, scene, vertices, "wallSearch",
-                                  (x, np.full(n, D), np.zeros((n, 3))))
+                                  (x, np.full(n, D), np.zeros((n, 3))), split)
     got, ref = result(cells_case, f"{DT:g}"), result(brute_case, f"{DT:g}")
     for name in ("x", "h", "Fc", "U"):
         assert np.array_equal(got[name], ref[name]), name
@@ -250,11 +258,11 @@ def test_nearest_wall_is_brute_force_and_exact(solver: Path, tmp_path: Path, mes
 @pytest.mark.parametrize("mesh", list(MESHES))
 def test_moving_particles_follow_the_brute_force_paths(solver: Path, tmp_path: Path, mesh: str) -> None:
     """Wall contact, colloidal forces with sub-stepping and adsorption: bit-identical runs."""
-    cells, grading, vertices = MESHES[mesh]
+    cells, grading, vertices, split = MESHES[mesh]
     hexv = vertices if vertices is not None else UNIT * L
     rng = np.random.default_rng(3)
     x = trilinear(hexv, rng.uniform(0.02, 0.98, (1500, 3)))
-    probe = make_case(tmp_path, "probe", box_scene(cells, grading, 1), vertices)
+    probe = make_case(tmp_path, "probe", box_scene(cells, grading, 1), vertices, split)
     dist, _, _ = nearest_wall(x, wall_triangles(probe))
     x = x[dist > 0.6 * D][:800]
     n = len(x)
@@ -263,7 +271,7 @@ def test_moving_particles_follow_the_brute_force_paths(solver: Path, tmp_path: P
     steps = 20
     scene = box_scene(cells, grading, steps, adsorption=True, H0=0.01, collision="none")
     scene["run"]["write_interval"] = 5
-    cells_case, brute_case = pair(tmp_path, f"{mesh}-moving", scene, vertices, "wallSearch", (x, d, u))
+    cells_case, brute_case = pair(tmp_path, f"{mesh}-moving", scene, vertices, "wallSearch", (x, d, u), split)
     for k in range(1, steps // 5 + 1):
         t = f"{5 * k * DT:g}"
         got, ref = result(cells_case, t), result(brute_case, t)

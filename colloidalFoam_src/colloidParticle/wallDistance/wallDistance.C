@@ -507,39 +507,58 @@ bool Foam::wallDistance::nearestOnFlatWall
     nearestWall& result
 ) const
 {
-    // Issue 8: on a flat wall the cell's first candidate (its own wall face)
-    // usually holds the foot of p; then no other face of the plane can be
-    // as near, and the other candidates need not be looked at.  A face j
-    // of the plane does not overlap face i, so its points are at least e
-    // (the foot's distance to the nearest edge line of i) from the foot
-    // along the plane, and at least h - thickness across it: further than
-    // h by more than the round-off of either distance (2 slack) when
+    // Issue 8: on a flat wall the face holding the foot of p decides alone:
+    // no other face of the plane can be as near, and the other candidates
+    // need not be looked at.  A face j of the plane does not overlap face
+    // i, so its points are at least e (the foot's distance to the nearest
+    // edge line of i) from the foot along the plane, and at least
+    // h - thickness across it: further than h by more than the round-off
+    // of either distance (2 slack) when
     // e^2 > (h + 2 slack)^2 - (h - thickness)^2, kept with a factor 2.
-    const label i = list.faces[0];
-    const faceBound& b = bounds_[i];
-    const vector& n = b.normal;
+    // The cell's own wall faces come first in the list (nearest to its
+    // centre): usually the first holds the foot; a cell whose wall side is
+    // split into several faces is scanned to the one whose box holds it.
+    const faceBound& first = bounds_[list.faces[0]];
+    const point foot = p - ((p - first.centre) & first.normal)*first.normal;
 
-    // As the planar branch of faceDistance (bit for bit)
-    const scalar s = (p - b.centre) & n;
-    const scalar h = mag(s);
-
-    const scalar across = max(h - list.thickness, scalar(0));
-    const scalar margin = sqr(h + 2*list.slack) - sqr(across);
-    if (!footInside(wallFaces_[i], n, p, 2*margin + ROOTVSMALL))
+    for (const label i : list.faces)
     {
-        return false;
-    }
+        const faceBound& b = bounds_[i];
+        if
+        (
+            foot.x() < b.lo.x() - b.slack || foot.x() > b.hi.x() + b.slack
+         || foot.y() < b.lo.y() - b.slack || foot.y() > b.hi.y() + b.slack
+         || foot.z() < b.lo.z() - b.slack || foot.z() > b.hi.z() + b.slack
+        )
+        {
+            continue;
+        }
 
-    result = nearestWall();
-    if (h <= reach)
-    {
-        result.found = true;
-        result.distance = h;
-        result.nearest = p - s*n;
-        result.patch = wallPatches_[i];
-        setDirection(result, p);
+        // As the planar branch of faceDistance (bit for bit)
+        const vector& n = b.normal;
+        const scalar s = (p - b.centre) & n;
+        const scalar h = mag(s);
+
+        const scalar across = max(h - list.thickness, scalar(0));
+        const scalar margin = sqr(h + 2*list.slack) - sqr(across);
+        if (!footInside(wallFaces_[i], n, p, 2*margin + ROOTVSMALL))
+        {
+            // Near an edge (or outside a face its box holds): the full test
+            return false;
+        }
+
+        result = nearestWall();
+        if (h <= reach)
+        {
+            result.found = true;
+            result.distance = h;
+            result.nearest = p - s*n;
+            result.patch = wallPatches_[i];
+            setDirection(result, p);
+        }
+        return true;
     }
-    return true;
+    return false;
 }
 
 

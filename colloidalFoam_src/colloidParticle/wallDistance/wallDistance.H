@@ -26,9 +26,10 @@ Description
     work.  On the list, a face is tested exactly only when a cheap lower
     bound of its distance (its bounding box, and the slab holding its
     triangle fan) does not exclude it; on a flat wall (the list's faces
-    planar, coplanar, one normal) the cell's own face decides alone when
-    the foot of the centre lies inside it clear of its edges (no other
-    face of the plane can then be as near).  Reaches beyond twice the cell's
+    planar, coplanar, one normal) the face holding the foot of the centre
+    clear of its edges decides alone (no other face of the plane can then
+    be as near): the cell's own face, or on a wall side split into several
+    faces the one of them whose box holds the foot.  Reaches beyond twice the cell's
     diagonal and the physics reach (a displacement of several cells per
     step) go to the octree for that query alone.  Ties are broken by the
     lowest face index, so every result is bit-identical to the brute-force
@@ -237,11 +238,12 @@ private:
         //- The faces whose bounding boxes meet the box around p (octree)
         labelList treeCandidates(const point& p, const scalar reach) const;
 
-        //- The nearest wall of a flat wall's list, decided by its first
-        //  face alone: true (and result set) when the foot of p lies inside
-        //  that face so far from its edges that every other coplanar face
-        //  is further than round-off can hide; false when the whole list
-        //  must be searched
+        //- The nearest wall of a flat wall's list, decided by the face
+        //  holding the foot of p alone (the first whose bounding box holds
+        //  it): true (and result set) when the foot lies inside that face
+        //  so far from its edges that every other coplanar face is further
+        //  than round-off can hide; false when the whole list must be
+        //  searched
         bool nearestOnFlatWall
         (
             const cellList& list,
