@@ -22,12 +22,16 @@ steps: no start-up, fluid, Courant number or output in it), minus that of
 the same run with no particles (building the flow interpolation, O(cells)),
 divided by N; also given: the minimum over the repeats, the least disturbed
 by a busy machine.  The fluid solve's cost per step is from ``ExecutionTime``.
-The wall faces grow 16x on the fine mesh (16x the cells across the channel,
-so particles cross as many cells per step).  That mesh (192,000 cells) no
-longer fits the processor's caches and TLB, which every tracker pays for in
-time per particle-step (stock's grows 2-3.5x); `instructions()` (``pycolloid
-bench --instructions``) counts the instructions of the cloud's steps under
-callgrind instead, the cost free of those effects.
+Three meshes (`MESHES`): the scene's (``base``); ``split``, the same cells
+with every wall face split 4 x 4 (`pycolloid.polymesh.split_patch_faces`):
+16x the wall faces and nothing else, the growth the wall search alone
+causes; and ``fine``, 16x the cells across the channel (z), so 16x the wall
+faces and 16x the mesh (particles cross as many cells per step).  That mesh
+(192,000 cells) no longer fits the processor's caches and TLB, which every
+tracker pays for in time per particle-step (stock's grows 2-3.5x);
+`instructions()` (``pycolloid bench --instructions``) counts the
+instructions of the cloud's steps under callgrind instead, the cost free of
+those effects.
 
 `bench()` returns a :class:`BenchReport` (``.text()``, ``.to_json()``).
 """
@@ -55,16 +59,30 @@ import numpy as np
 from pycolloid import physics
 from pycolloid.errors import PycolloidError, SolverError
 
-__all__ = ["BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
+__all__ = ["BenchMesh", "BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
            "measure", "seed_particles"]
 
 SCENE = Path(__file__).resolve().parent.parent / "cases" / "micro1" / "scene.toml"
 CLOUD = "colloidCloud"
 VARIANTS = ("colloidal", "plain", "stock")
 SOLVERS = {"colloidal": "colloidalFoam", "plain": "colloidalFoam", "stock": "stockParticleFoam"}
-# Mesh refinement across the channel (z, the cyclic direction): wall faces and cells grow by it, while a
-# particle (moving along x) crosses as many cells per step as on the scene's mesh.
-REFINE = {"base": 1, "fine": 16}
+
+
+@dataclass(frozen=True)
+class BenchMesh:
+    """A benchmark mesh: the scene's, ``refine`` x the cells across the channel, wall faces split ``split`` x ``split``."""
+
+    refine: int = 1  # across the channel (z, cyclic): wall faces and cells grow by it; a particle (moving
+    #                  along x) crosses as many cells per step as on the scene's mesh
+    split: int = 1  # each wall face into split^2 faces, the cells unchanged
+
+    @property
+    def wall_face_ratio(self) -> int:
+        return self.refine * self.split**2
+
+
+MESHES = {"base": BenchMesh(), "split": BenchMesh(split=4), "fine": BenchMesh(refine=16)}
+QUICK_MESHES = {"base": BenchMesh(), "split": BenchMesh(split=2), "fine": BenchMesh(refine=4)}
 
 Say = Callable[[str], None]
 
@@ -107,15 +125,18 @@ def seed_particles(n: int, lengths: Sequence[float], diameter: float, u_mean: fl
 
 
 def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, n_procs: int = 1,
-               steps: int = 20, fluid: bool = False, seed: int = 1) -> Path:
+               steps: int = 20, fluid: bool = False, seed: int = 1, split: int = 1) -> Path:
     """Write, mesh (and decompose) the benchmark case: micro1 with N seeded particles in frozen flow.
 
     ``variant`` is ``colloidal`` (the scene's physics) or ``plain``
     (colloidal forces, adsorption, collisions and coupling off); stock
     tracking reads either.  ``fluid`` solves the flow instead of freezing it.
+    ``refine`` multiplies the cells across the channel, ``split`` splits
+    each wall face into split x split faces (see `BenchMesh`).
     """
     from pycolloid.casegen import write_case
     from pycolloid.foamenv import run_tool
+    from pycolloid.polymesh import split_patch_faces, wall_patches
     from pycolloid.run import fix_processor_cloud_properties
     from pycolloid.scene import Scene
 
@@ -150,6 +171,7 @@ def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, 
 
     _set_entry(case_dir / "system" / "controlDict", "runTimeModifiable", "false")  # no file monitoring
     run_tool(["blockMesh"], case_dir, "blockMesh")
+    split_patch_faces(case_dir, wall_patches(case_dir), split)
     if n_procs > 1:
         run_tool(["decomposePar", "-force"], case_dir, "decomposePar")
         fix_processor_cloud_properties(case_dir)
@@ -294,30 +316,29 @@ class InstructionCount:
         return (self.per_step - self.per_step_empty) / self.n_particles
 
 
-def instructions(n_particles: int = 10000, steps: int = 10, warmup: int = 2, refine: int | None = None,
+def instructions(n_particles: int = 10000, steps: int = 10, warmup: int = 2, meshes: dict[str, BenchMesh] | None = None,
                  work_dir: Path | None = None, say: Say = print) -> list[InstructionCount]:
-    """Instructions per particle-step of colloidal, plain and stock on the base and the fine mesh (serial)."""
+    """Instructions per particle-step of colloidal, plain and stock on each mesh (default `MESHES`; serial)."""
     from pycolloid import build as build_module
 
     build_module.build(say=lambda msg: None)
     root = Path(work_dir) if work_dir else Path(tempfile.mkdtemp(prefix="pycolloid-instr-"))
     root.mkdir(parents=True, exist_ok=True)
     solver_dir = snapshot_build(root / ".solver")
-    meshes = {"base": 1, "fine": refine or REFINE["fine"]}
     results = []
-    for mesh, r in meshes.items():
+    for mesh, spec in (meshes or MESHES).items():
         for variant in VARIANTS:
             written_as = "plain" if variant == "plain" else "colloidal"
             per = []
             for n in (n_particles, 0):
                 case = root / f"{mesh}-n{n}-{written_as}"
                 if not case.exists():
-                    bench_case(case, n, written_as, r, steps=warmup + steps)
+                    bench_case(case, n, written_as, spec.refine, steps=warmup + steps, split=spec.split)
                 # The steps after the warm-up (start-up, list building and the first sort in it)
                 counts = [count_instructions(case, SOLVERS[variant], k, solver_dir) for k in (warmup, warmup + steps)]
                 per.append((counts[1] - counts[0]) / steps)
             results.append(InstructionCount(variant, mesh, n_particles, steps, per[0], per[1]))
-            say(f"{mesh:>4} {variant:>9}: {results[-1].per_particle_step:8.0f} instructions per particle-step")
+            say(f"{mesh:>5} {variant:>9}: {results[-1].per_particle_step:8.0f} instructions per particle-step")
     if work_dir is None:
         shutil.rmtree(root, ignore_errors=True)
     return results
@@ -325,23 +346,28 @@ def instructions(n_particles: int = 10000, steps: int = 10, warmup: int = 2, ref
 
 def instruction_report(quick: bool = False, work_dir: Path | None = None, say: Say = print) -> tuple[str, str]:
     """`pycolloid bench --instructions`: (JSON, table) of the instructions per particle-step and their growth."""
-    n, refine = (1000, 4) if quick else (10000, REFINE["fine"])
-    counts = instructions(n_particles=n, steps=5 if quick else 10, refine=refine, work_dir=work_dir, say=say)
+    n, meshes = (1000, QUICK_MESHES) if quick else (10000, MESHES)
+    counts = instructions(n_particles=n, steps=5 if quick else 10, meshes=meshes, work_dir=work_dir, say=say)
     per = {(c.variant, c.mesh): c.per_particle_step for c in counts}
-    growth = {v: per[(v, "fine")] / per[(v, "base")] for v in VARIANTS}
+    grown = [mesh for mesh in meshes if mesh != "base"]
+    growth = {mesh: {v: per[(v, mesh)] / per[(v, "base")] for v in VARIANTS} for mesh in grown}
     ratios = {mesh: {"colloidal_over_stock": per[("colloidal", mesh)] / per[("stock", mesh)],
-                     "plain_over_stock": per[("plain", mesh)] / per[("stock", mesh)]} for mesh in ("base", "fine")}
-    data = {"n_particles": n, "wall_faces_ratio": refine, "machine": {**_machine(), **_source_state()},
+                     "plain_over_stock": per[("plain", mesh)] / per[("stock", mesh)]} for mesh in meshes}
+    data = {"n_particles": n, "wall_faces_ratio": {m: spec.wall_face_ratio for m, spec in meshes.items()},
+            "machine": {**_machine(), **_source_state()},
             "counts": [{**asdict(c), "per_particle_step": c.per_particle_step} for c in counts],
             "growth_with_wall_faces": growth, "ratios": ratios}
     lines = [f"pycolloid bench --instructions: {SCENE.parent.name}, {n} particles, serial, callgrind "
              f"(instructions per particle-step: cloud step with N minus with none, over N)", "",
-             f"{'mesh':>4} | {'colloidal':>9} {'plain':>7} {'stock':>7} | {'col/stk':>7} {'pln/stk':>7}"]
-    for mesh in ("base", "fine"):
-        lines.append(f"{mesh:>4} | {per[('colloidal', mesh)]:>9.0f} {per[('plain', mesh)]:>7.0f} "
+             f"{'mesh':>5} | {'colloidal':>9} {'plain':>7} {'stock':>7} | {'col/stk':>7} {'pln/stk':>7}"]
+    for mesh in meshes:
+        lines.append(f"{mesh:>5} | {per[('colloidal', mesh)]:>9.0f} {per[('plain', mesh)]:>7.0f} "
                      f"{per[('stock', mesh)]:>7.0f} | {ratios[mesh]['colloidal_over_stock']:>7.2f} "
                      f"{ratios[mesh]['plain_over_stock']:>7.2f}")
-    lines += ["", f"growth with wall faces x{refine}: " + ", ".join(f"{v} {g:.2f}x" for v, g in growth.items())]
+    lines.append("")
+    for mesh in grown:
+        lines.append(f"growth with wall faces x{meshes[mesh].wall_face_ratio} ({mesh}): "
+                     + ", ".join(f"{v} {g:.2f}x" for v, g in growth[mesh].items()))
     return json.dumps(_finite(data), indent=2), "\n".join(lines)
 
 
@@ -435,7 +461,7 @@ class BenchReport:
         return self.median("plain", mesh, 0, n_procs, fluid=True) - self.median("plain", mesh, 0, n_procs)
 
     def summary(self) -> dict[str, Any]:
-        meshes = [m for m in REFINE if any(r.mesh == m for r in self.runs)]
+        meshes = [m for m in MESHES if any(r.mesh == m for r in self.runs)]
         out: dict[str, Any] = {"table": [], "growth_with_n": {}, "growth_with_wall_faces": {}, "fluid_step_s": {}}
         for np_ in self.n_procs:
             for mesh in meshes:
@@ -460,13 +486,13 @@ class BenchReport:
                 if lo != hi:
                     out["growth_with_n"][f"{mesh}-np{np_}"] = {
                         v: self.cost(v, mesh, hi, np_) / self.cost(v, mesh, lo, np_) for v in VARIANTS}
-            if "base" in meshes and len(meshes) > 1:
-                fine = meshes[-1]
+            if "base" in meshes:
                 out["growth_with_wall_faces"][f"np{np_}"] = {
-                    str(n): {**{v: self.cost(v, fine, n, np_) / self.cost(v, "base", n, np_) for v in VARIANTS},
-                             # what colloidal physics adds to the tracking, on each mesh
-                             "colloidal_minus_stock": self._extra(fine, n, np_) / self._extra("base", n, np_)}
-                    for n in self.sizes}
+                    mesh: {str(n): {**{v: self.cost(v, mesh, n, np_) / self.cost(v, "base", n, np_) for v in VARIANTS},
+                                    # what colloidal physics adds to the tracking, on each mesh
+                                    "colloidal_minus_stock": self._extra(mesh, n, np_) / self._extra("base", n, np_)}
+                           for n in self.sizes}
+                    for mesh in meshes if mesh != "base"}
         return out
 
     def to_json(self) -> str:
@@ -488,12 +514,12 @@ class BenchReport:
         s = self.summary()
         lines = [f"pycolloid bench: {SCENE.parent.name} scene, frozen flow, medians of {self.repeats} run(s) "
                  f"(cost = CPU time per step minus the 0-particle run's, over N; {self.seconds:.0f} s in all)", ""]
-        head = (f"{'np':>2} {'mesh':>4} {'faces':>6} {'N':>7} | {'colloidal':>9} {'plain':>7} {'stock':>7} us/p-step | "
+        head = (f"{'np':>2} {'mesh':>5} {'faces':>6} {'N':>7} | {'colloidal':>9} {'plain':>7} {'stock':>7} us/p-step | "
                 f"{'colloidal':>9} {'stock':>7} Mp-steps/s/core | {'col/stk':>7} {'pln/stk':>7}")
         lines += [head, "-" * len(head)]
         for r in s["table"]:
             lines.append(
-                f"{r['n_procs']:>2} {r['mesh']:>4} {r['wall_faces']:>6} {r['n_particles']:>7} | "
+                f"{r['n_procs']:>2} {r['mesh']:>5} {r['wall_faces']:>6} {r['n_particles']:>7} | "
                 f"{r['colloidal_us_per_particle_step']:>9.3f} {r['plain_us_per_particle_step']:>7.3f} "
                 f"{r['stock_us_per_particle_step']:>7.3f}           | "
                 f"{r['colloidal_particle_steps_per_s_per_core'] / 1e6:>9.3f} "
@@ -504,17 +530,18 @@ class BenchReport:
         for key, g in s["growth_with_n"].items():
             lines.append(f"cost growth N {min(self.sizes)} -> {max(self.sizes)} ({key}): "
                          + ", ".join(f"{v} {x:.2f}x" for v, x in g.items()))
-        for key, by_n in s["growth_with_wall_faces"].items():
-            for n, g in by_n.items():
-                lines.append(f"cost growth wall faces x{self._face_ratio():.0f} ({key}, N {n}): "
-                             + ", ".join(f"{v} {x:.2f}x" for v, x in g.items()))
+        for key, by_mesh in s["growth_with_wall_faces"].items():
+            for mesh, by_n in by_mesh.items():
+                for n, g in by_n.items():
+                    lines.append(f"cost growth wall faces x{self._face_ratio(mesh):.0f} ({mesh}, {key}, N {n}): "
+                                 + ", ".join(f"{v} {x:.2f}x" for v, x in g.items()))
         for key, t in s["fluid_step_s"].items():
             lines.append(f"fluid solve (PISO, not in the costs above) {key}: {t * 1e3:.2f} ms per step")
         return "\n".join(lines)
 
-    def _face_ratio(self) -> float:
-        faces = list(self.wall_faces.values())
-        return max(faces) / min(faces) if faces and min(faces) else math.nan
+    def _face_ratio(self, mesh: str) -> float:
+        base = self.wall_faces.get("base")
+        return self.wall_faces[mesh] / base if base else math.nan
 
 
 def _finite(x: Any) -> Any:
@@ -581,15 +608,15 @@ def bench(
         raise PycolloidError(f"n_procs {procs}: accepted: numbers of ranks >= 1")
     sizes = list(sizes) if sizes else ([300, 3000] if quick else [1000, 10000, 100000])
     repeats = repeats or (1 if quick else 3)
-    refine = {"base": 1, "fine": 4 if quick else REFINE["fine"]}
+    meshes = QUICK_MESHES if quick else MESHES
 
     configs: list[_Config] = []
     for np_ in procs:
-        for mesh, r in refine.items():
+        for mesh, spec in meshes.items():
             for n in [0, *sizes]:
                 for v in VARIANTS:
-                    configs.append(_Config(mesh, n, np_, v, _steps(n, r, quick)))
-            configs.append(_Config(mesh, 0, np_, "plain", 6 if quick or r > 1 else 20, fluid=True))
+                    configs.append(_Config(mesh, n, np_, v, _steps(n, spec.refine, quick)))
+            configs.append(_Config(mesh, 0, np_, "plain", 6 if quick or spec.refine > 1 else 20, fluid=True))
 
     root = Path(work_dir) if work_dir else Path(tempfile.mkdtemp(prefix="pycolloid-bench-"))
     root.mkdir(parents=True, exist_ok=True)
@@ -603,8 +630,9 @@ def bench(
         key = (c.mesh, c.n_particles, c.n_procs, written_as, c.fluid)
         if key not in cases:
             name = f"{c.mesh}-n{c.n_particles}-np{c.n_procs}-{'fluid' if c.fluid else written_as}"
-            cases[key] = bench_case(root / name, c.n_particles, written_as, refine[c.mesh], c.n_procs,
-                                    steps=c.steps, fluid=c.fluid)
+            spec = meshes[c.mesh]
+            cases[key] = bench_case(root / name, c.n_particles, written_as, spec.refine, c.n_procs,
+                                    steps=c.steps, fluid=c.fluid, split=spec.split)
             wall_faces.setdefault(c.mesh, _wall_faces(cases[key]))
 
     runs: list[BenchRun] = []

@@ -278,10 +278,11 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
     """Particle-steps per second of colloidalFoam beside OpenFOAM's stock solidParticle tracking.
 
     Microchannel case 1 with 10^3, 10^4, 10^5 seeded particles in a frozen
-    flow, on the scene's mesh and one with 16x the wall faces, serial and
-    on 2 ranks; colloidalFoam with the scene's physics, with it off
-    ("plain", the issue-7 figure) and stockParticleFoam, interleaved;
-    medians.
+    flow, on the scene's mesh, on the same cells with each wall face split
+    4x4 (16x the wall faces) and on one with 16x the cells across the
+    channel (16x the wall faces and the mesh), serial and on 2 ranks;
+    colloidalFoam with the scene's physics, with it off ("plain", the
+    issue-7 figure) and stockParticleFoam, interleaved; medians.
     """
     from pycolloid.bench import bench as run_bench
     from pycolloid.bench import instruction_report

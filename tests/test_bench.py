@@ -1,7 +1,7 @@
 """`pycolloid bench --quick` runs end to end (issue 8) -- no timing is asserted, ever.
 
 One quick benchmark, serial and on 2 ranks: the JSON report holds every
-configuration (both meshes, both sizes, the three trackers and the
+configuration (the three meshes, both sizes, the three trackers and the
 0-particle baselines), each run kept all its particles, and every summary
 row carries the figures the report prints.  Also: the stock tracker reads
 plain `rhop 1050;` and the seeded cloud sits inside the channel, clear of
@@ -50,13 +50,14 @@ def test_quick_bench_reports_every_configuration(solver: Path, tmp_path: Path) -
 
     sizes, procs = report["sizes"], report["n_procs"]
     assert procs == [1, 2] and len(sizes) == 2 and report["quick"] is True
-    assert set(report["wall_faces"]) == {"base", "fine"}
-    assert report["wall_faces"]["fine"] == 4 * report["wall_faces"]["base"]  # quick: 2x in x and z
+    assert set(report["wall_faces"]) == {"base", "split", "fine"}
+    assert report["wall_faces"]["split"] == 4 * report["wall_faces"]["base"]  # quick: each split 2 x 2
+    assert report["wall_faces"]["fine"] == 4 * report["wall_faces"]["base"]  # quick: 4x the cells across
 
     runs = report["runs"]
     seen = {(r["variant"], r["mesh"], r["n_particles"], r["n_procs"], r["fluid"]) for r in runs}
     for np_ in procs:
-        for mesh in ("base", "fine"):
+        for mesh in ("base", "split", "fine"):
             assert ("plain", mesh, 0, np_, True) in seen  # the fluid solve, measured apart
             for n in [0, *sizes]:
                 for variant in bench.VARIANTS:
@@ -67,12 +68,14 @@ def test_quick_bench_reports_every_configuration(solver: Path, tmp_path: Path) -
             assert r["particles_end"] == r["n_particles"], r  # short runs: nobody leaves the channel
 
     table = report["summary"]["table"]
-    assert len(table) == len(procs) * 2 * len(sizes)
+    assert len(table) == len(procs) * 3 * len(sizes)
     for row in table:
         for key in ("colloidal_us_per_particle_step", "plain_us_per_particle_step", "stock_us_per_particle_step",
                     "colloidal_over_stock", "plain_over_stock", "colloidal_particle_steps_per_s_per_core"):
             assert key in row
-    assert set(report["summary"]["growth_with_n"]) == {f"{m}-np{p}" for m in ("base", "fine") for p in procs}
+    assert set(report["summary"]["growth_with_n"]) == {f"{m}-np{p}" for m in ("base", "split", "fine") for p in procs}
+    for by_mesh in report["summary"]["growth_with_wall_faces"].values():
+        assert set(by_mesh) == {"split", "fine"} and all(set(by_n) == {str(n) for n in sizes} for by_n in by_mesh.values())
     assert all(v is None or math.isfinite(v) for v in report["summary"]["fluid_step_s"].values())
 
     # The stock yardstick read the case's plain particleProperties numbers
