@@ -439,11 +439,13 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
         list.hi = -GREAT;
         list.oneNormal = true;
         bool planar = true;
+        bool parallel = true;
         scalar slack = 0;
         for (const label i : list.faces)
         {
             const faceBound& b = bounds_[i];
             list.oneNormal = list.oneNormal && b.normal == list.normal;
+            parallel = parallel && (b.normal & list.normal) >= 1 - 1e-9;
             planar = planar && b.planar;
             const scalar s = b.centre & list.normal;
             list.lo = min(list.lo, s);
@@ -458,8 +460,12 @@ const Foam::wallDistance::cellList* Foam::wallDistance::buildCandidates
         }
         list.thickness = list.hi - list.lo;
         list.slack = slack;
+        // Flat: planar faces of one plane (their points within round-off
+        // of it, the normals alike to round-off -- not bit for bit: the
+        // normals of a graded wall's faces differ in their last bits, and
+        // nearestOnFlatWall needs the points' plane only)
         list.flat =
-            list.oneNormal && planar && list.thickness <= 1e-9*diag;
+            parallel && planar && list.thickness <= 1e-9*diag;
         slack += 1e-10*mag(mid) + 1e-9*diag;
         list.lo -= slack;
         list.hi += slack;

@@ -114,8 +114,9 @@ private:
         //- True when every candidate's normal is exactly normal: a
         //  displacement with (d & normal) <= 0 approaches none of them
         bool oneNormal = false;
-        //- True when, moreover, the candidates are planar polygons of one
-        //  plane (a flat wall): see nearestOnFlatWall
+        //- True when the candidates are planar polygons of one plane (a
+        //  flat wall; their normals alike to round-off): see
+        //  nearestOnFlatWall
         bool flat = false;
         //- Spread of the candidates' points along normal (round-off for a
         //  flat wall) and the largest round-off allowance of their bounds
