@@ -64,6 +64,13 @@ class colloidParticle
         //- Diameter [m]
         scalar d_;
 
+        //- 1 once adsorbed (SPEC 8), else 0 (beside d_: the pair search
+        //  reads the two alone from every particle)
+        label adsorbed_;
+
+        //- Index of the wall patch the particle adsorbed on, else -1
+        label adsorbedPatch_;
+
         //- Velocity [m/s]
         vector U_;
 
@@ -85,12 +92,6 @@ class colloidParticle
         vector Ub_;
         vector UbAfter_;
         scalar kickEnd_;
-
-        //- 1 once adsorbed (SPEC 8), else 0
-        label adsorbed_;
-
-        //- Index of the wall patch the particle adsorbed on, else -1
-        label adsorbedPatch_;
 
         //- Sub-steps taken in the current time step (seeds the Brownian
         //  draws; travels with the particle, is not written)

@@ -35,6 +35,8 @@ inline Foam::colloidParticle::colloidParticle
 :
     particle(mesh, position, celli),
     d_(d),
+    adsorbed_(0),
+    adsorbedPatch_(-1),
     U_(U),
     h_(GREAT),
     Fc_(Zero),
@@ -42,8 +44,6 @@ inline Foam::colloidParticle::colloidParticle
     Ub_(Zero),
     UbAfter_(Zero),
     kickEnd_(0),
-    adsorbed_(0),
-    adsorbedPatch_(-1),
     subStep_(0),
     wall_(),
     wallValid_(0)

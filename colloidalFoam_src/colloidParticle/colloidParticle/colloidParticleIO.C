@@ -19,6 +19,8 @@ Foam::colloidParticle::colloidParticle
 :
     particle(mesh, is, readFields, newFormat),
     d_(0),
+    adsorbed_(0),
+    adsorbedPatch_(-1),
     U_(Zero),
     h_(GREAT),
     Fc_(Zero),
@@ -26,8 +28,6 @@ Foam::colloidParticle::colloidParticle
     Ub_(Zero),
     UbAfter_(Zero),
     kickEnd_(0),
-    adsorbed_(0),
-    adsorbedPatch_(-1),
     subStep_(0),
     wall_(),
     wallValid_(0)
