@@ -320,3 +320,29 @@ def test_grid_pair_search_collides_the_brute_force_pairs(solver: Path, tmp_path:
     got, ref = result(cells_case, t), result(brute_case, t)
     for name in ("x", "U"):
         assert np.array_equal(got[name], ref[name]), name
+
+
+@pytest.mark.solver
+def test_putting_the_cloud_in_cell_order_changes_no_result(solver: Path, tmp_path: Path) -> None:
+    """Issue 8: the periodic sort by cell (mesh locality) is invisible -- bit-identical to never sorting.
+
+    Micro1's full physics (Gregory + LSA with sub-stepping, adsorption, hard-sphere collisions, two-way
+    coupling source) on 3000 particles seeded in random order, so the first step sorts them.
+    """
+    from pycolloid import bench
+
+    steps = 30
+    runs = {}
+    for interval in (1, 0):
+        case = bench.bench_case(tmp_path / f"sort{interval}", 3000, "colloidal", steps=steps)
+        path = case / "constant" / "particleProperties"
+        path.write_text(path.read_text() + f"\nsortInterval {interval};\nsortMin 1;\n")
+        bench._set_entry(case / "system" / "controlDict", "writeInterval", str(steps))
+        log = run_tool(["colloidalFoam"], case, "colloidalFoam").stdout
+        assert ("put in cell order" in log) == (interval > 0)
+        times = sorted((p for p in case.iterdir() if p.name.replace(".", "", 1).isdigit() and p.name != "0"),
+                       key=lambda p: float(p.name))
+        runs[interval] = result(case, times[-1].name)
+    for name in runs[0]:
+        assert np.array_equal(runs[1][name], runs[0][name]), name
+    assert runs[0]["x"].shape == (3000, 3)

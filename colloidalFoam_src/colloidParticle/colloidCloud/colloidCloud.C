@@ -335,17 +335,22 @@ void Foam::colloidCloud::pairForces()
 
 void Foam::colloidCloud::sortByCell()
 {
-    // Nearly in order still (few particles changed cell, or they are far
-    // apart in the cell numbering): the copying would cost more than the
-    // order gains
-    label descents = 0;
+    // Nearly in order still: the copying would cost more than the order
+    // gains.  Disorder is a particle whose cell comes well before its
+    // predecessor's in the numbering; one that moved on into a nearby cell
+    // (nearly all of them after a few steps: in micro1 a fifth cross a
+    // cell face every ten steps) still reads mesh data next to its
+    // neighbours', and re-sorting for it cost as much as a time step
+    // every sortInterval steps (issue 8)
+    constexpr label nearCells = 16;
+    label jumpsBack = 0;
     label previous = -1;
     for (const colloidParticle& p : *this)
     {
-        descents += p.cell() < previous;
+        jumpsBack += p.cell() < previous - nearCells;
         previous = p.cell();
     }
-    if (32*descents <= size())
+    if (32*jumpsBack <= size())
     {
         return;
     }
@@ -402,6 +407,7 @@ void Foam::colloidCloud::sortByCell()
     {
         delete p;
     }
+    Info<< "Cloud: particles put in cell order" << endl;
 }
 
 

@@ -38,9 +38,39 @@ Foam::colloidParticle::wallState Foam::colloidParticle::probeWall
     colloidCloud& cloud
 )
 {
-    wallValid_ = 1;
-    wall_ = wallState();
-    wallState& wall = wall_;
+    const wallState wall = searchWall(cloud);
+    wallNormal_ = wall.n;
+    wallForce_ = wall.F;
+    wallSlope_ = wall.dFdh;
+    wallPatch_ = wall.patch;
+    return wall;
+}
+
+
+Foam::colloidParticle::wallState Foam::colloidParticle::lastWall
+(
+    const colloidCloud& cloud
+) const
+{
+    wallState wall;
+    if (wallPatch_ >= 0)
+    {
+        wall.patch = wallPatch_;
+        wall.n = wallNormal_;
+        wall.F = wallForce_;
+        wall.dFdh = wallSlope_;
+        wall.lambda = cloud.hydrodynamics().at(h_, radius());
+    }
+    return wall;
+}
+
+
+Foam::colloidParticle::wallState Foam::colloidParticle::searchWall
+(
+    colloidCloud& cloud
+)
+{
+    wallState wall;
     if (!cloud.needsWallDistance())
     {
         return wall;
@@ -352,7 +382,7 @@ bool Foam::colloidParticle::move
     scalar maxFraction = 1;
     if (cloud.subStepping() || brownian)
     {
-        wall = wallValid_ ? wall_ : probeWall(cloud);
+        wall = wallPatch_ == notProbed ? probeWall(cloud) : lastWall(cloud);
         if (cloud.subStepping())
         {
             maxFraction = subStepFraction
@@ -504,7 +534,7 @@ void Foam::colloidParticle::hitWallPatch(colloidCloud& cloud, trackingData&)
 
 void Foam::colloidParticle::transformProperties(const tensor& T)
 {
-    wallValid_ = 0;
+    wallPatch_ = notProbed;
     particle::transformProperties(T);
     U_ = transform(T, U_);
     Fc_ = transform(T, Fc_);
@@ -513,6 +543,6 @@ void Foam::colloidParticle::transformProperties(const tensor& T)
 
 void Foam::colloidParticle::transformProperties(const vector& separation)
 {
-    wallValid_ = 0;
+    wallPatch_ = notProbed;
     particle::transformProperties(separation);
 }

@@ -97,12 +97,17 @@ class colloidParticle
         //  draws; travels with the particle, is not written)
         label subStep_;
 
-        //- The nearest wall the last probe found, and whether the particle
-        //  is still where it looked (1) or has been created, transferred or
-        //  transformed since (0): a step starts where the last one ended,
-        //  so its first probe would repeat the last one (issue 8)
-        wallState wall_;
-        label wallValid_;
+        //- The nearest wall the last probe found (its patch, -1 when none
+        //  within reach; notProbed when the particle has been created,
+        //  transferred or transformed since): a step starts where the last
+        //  one ended, so its first probe would repeat the last one (issue
+        //  8).  Not the hydrodynamic corrections: they follow from h_.
+        vector wallNormal_;
+        scalar wallForce_;
+        scalar wallSlope_;
+        label wallPatch_;
+
+        static constexpr label notProbed = -2;
 
 
     // Private Member Functions
@@ -121,8 +126,16 @@ class colloidParticle
         };
 
         //- Search the nearest wall (when the physics needs it): sets h_ and
-        //  Fc_, returns the state the forces and the sub-steps use
+        //  Fc_, returns the state the forces and the sub-steps use, and
+        //  keeps it (lastWall)
         wallState probeWall(colloidCloud& cloud);
+
+        //- What probeWall returned last, at this same position
+        wallState lastWall(const colloidCloud& cloud) const;
+
+        //- The nearest wall's state at the particle's position (probeWall
+        //  without keeping it)
+        wallState searchWall(colloidCloud& cloud);
 
         //- Stokes drag coefficient per unit mass Dc(Re -> 0) [1/s]
         scalar stokesDc(const colloidCloud& cloud) const;

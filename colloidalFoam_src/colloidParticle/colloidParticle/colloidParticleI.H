@@ -45,8 +45,10 @@ inline Foam::colloidParticle::colloidParticle
     UbAfter_(Zero),
     kickEnd_(0),
     subStep_(0),
-    wall_(),
-    wallValid_(0)
+    wallNormal_(Zero),
+    wallForce_(0),
+    wallSlope_(0),
+    wallPatch_(notProbed)
 {}
 
 

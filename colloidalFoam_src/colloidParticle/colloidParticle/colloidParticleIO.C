@@ -29,8 +29,10 @@ Foam::colloidParticle::colloidParticle
     UbAfter_(Zero),
     kickEnd_(0),
     subStep_(0),
-    wall_(),
-    wallValid_(0)
+    wallNormal_(Zero),
+    wallForce_(0),
+    wallSlope_(0),
+    wallPatch_(notProbed)
 {
     if (readFields)
     {
@@ -45,7 +47,7 @@ Foam::colloidParticle::colloidParticle
         }
         // Probed again where it arrives: its position is now computed in
         // the coordinates of another cell (as in a serial run)
-        wallValid_ = 0;
+        wallPatch_ = notProbed;
     }
 
     is.check(FUNCTION_NAME);
