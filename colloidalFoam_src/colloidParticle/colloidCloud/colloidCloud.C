@@ -98,6 +98,7 @@ Foam::colloidCloud::colloidCloud
         collisionModel::New(optionalDict(particleProperties_, "collision"), mesh)
     ),
     forceNeighbours_(mesh),
+    movedNotes_(collision_->movedNotes()),
     injection_
     (
         injectionModel::New(optionalDict(particleProperties_, "injection"))
@@ -481,6 +482,10 @@ void Foam::colloidCloud::move
         UInterp_.reset(new interpolationCellPoint<vector>(U));
     }
     colloidParticle::trackingData td(*this, *UInterp_, g);
+    if (movedNotes_)
+    {
+        movedNotes_->startNotes(mesh_.time().timeIndex());
+    }
     Cloud<colloidParticle>::move(*this, td, dt);
 
     // SPEC 5

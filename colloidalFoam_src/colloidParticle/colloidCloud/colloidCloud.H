@@ -122,6 +122,10 @@ class colloidCloud
         //- The pairs of the particle-particle forces (SPEC 3.3)
         pairNeighbours forceNeighbours_;
 
+        //- The collision model's pair search, noting the particles as they
+        //  end their move (null: none)
+        pairNeighbours* const movedNotes_;
+
         //- Injection (SPEC 7)
         autoPtr<injectionModel> injection_;
 
@@ -260,6 +264,15 @@ public:
 
             //- Whether particles need their wall separation each sub-step
             bool needsWallDistance() const { return needsWalls_; }
+
+            //- A particle ended its move this step on this processor
+            void noteMoved(const colloidParticle& p)
+            {
+                if (movedNotes_)
+                {
+                    movedNotes_->noteMoved(p);
+                }
+            }
 
             //- Centre-to-wall distance within which a particle of radius a
             //  needs its nearest wall: the colloidal cutoff (h < cutoff*d)

@@ -359,9 +359,17 @@ bool Foam::colloidParticle::move
     td.switchProcessor = false;
     td.keepParticle = true;
 
+    // Cloud::move calls every particle again after each parallel transfer:
+    // one that has ended its step is noted once, when it ends it
+    if (stepFraction() >= 1)
+    {
+        return true;
+    }
+
     if (adsorbed_)
     {
         stepFraction() = 1;
+        cloud.noteMoved(*this);
         return true;
     }
 
@@ -494,6 +502,10 @@ bool Foam::colloidParticle::move
         cloud.noteCourant(mag(U_)*trackTime/cbrt(cloud.mesh().V()[cell()]));
     }
 
+    if (td.keepParticle && !td.switchProcessor)
+    {
+        cloud.noteMoved(*this);
+    }
     return td.keepParticle;
 }
 

@@ -25,6 +25,8 @@ SourceFiles
 namespace Foam
 {
 
+class pairNeighbours;
+
 class colloidCloud;
 
 class collisionModel
@@ -63,6 +65,10 @@ public:
 
         //- False for `none`
         virtual bool active() const { return true; }
+
+        //- The pair search to note each particle in as it ends its move
+        //  (pairNeighbours::noteMoved), if the model has one
+        virtual pairNeighbours* movedNotes() const { return nullptr; }
 
         //- Collide the particles of this processor (with those of other
         //  processors within reach); returns the number of collisions

@@ -83,6 +83,8 @@ public:
 
         label collide(colloidCloud& cloud) const override;
 
+        pairNeighbours* movedNotes() const override { return &neighbours_; }
+
         //- Collide two particles of diameters d1, d2 (Eqs. 4.63-4.73): new
         //  velocities U1, U2 with the same centre-of-mass velocity and
         //  relative speed, the direction drawn from rnd

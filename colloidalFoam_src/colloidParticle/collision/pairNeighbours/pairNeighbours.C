@@ -12,8 +12,20 @@ namespace Foam
 Foam::pairNeighbours::pairNeighbours(const polyMesh& mesh)
 :
     mesh_(mesh),
-    search_(mesh)
+    search_(mesh),
+    notedStep_(-1),
+    nNoted_(0)
 {}
+
+
+void Foam::pairNeighbours::startNotes(const label stepi)
+{
+    notedStep_ = stepi;
+    nNoted_ = 0;
+    local_.clear();
+    d_.clear();
+    tets_.clear();
+}
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -184,27 +196,35 @@ void Foam::pairNeighbours::gather
 )
 {
     // Buffers kept between steps: no allocation per step once warm
-    local_.setSize(cloud.size());
-    d_.setSize(cloud.size());
-    tets_.setSize(cloud.size());
     remoteU_.clear();
     remoteOrigProc_.clear();
     remoteOrigId_.clear();
-    label n = 0;
-    for (colloidParticle& p : cloud)
+    const bool noted =
+        mobileOnly
+     && notedStep_ == mesh_.time().timeIndex()
+     && nNoted_ == cloud.size();
+    notedStep_ = -1;
+    if (!noted)
     {
-        if (!mobileOnly || !p.adsorbed())
+        local_.setSize(cloud.size());
+        d_.setSize(cloud.size());
+        tets_.setSize(cloud.size());
+        label n = 0;
+        for (colloidParticle& p : cloud)
         {
-            local_[n] = &p;
-            d_[n] = p.d();
-            tets_[n] =
-                tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()};
-            ++n;
+            if (!mobileOnly || !p.adsorbed())
+            {
+                local_[n] = &p;
+                d_[n] = p.d();
+                tets_[n] =
+                    tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()};
+                ++n;
+            }
         }
+        local_.setSize(n);
+        d_.setSize(n);
+        tets_.setSize(n);
     }
-    local_.setSize(n);
-    d_.setSize(n);
-    tets_.setSize(n);
     centres();
 
     if (debug)

@@ -87,6 +87,11 @@ class pairNeighbours
         };
         DynamicList<tet> tets_;
 
+        //- Time step whose moved particles are being noted (noteMoved),
+        //  and how many (the mobile ones are in local_, d_, tets_)
+        label notedStep_;
+        label nNoted_;
+
 
     // Private Member Functions
 
@@ -123,6 +128,15 @@ public:
             const bool bruteForce
         );
 
+        //- Start noting the particles as they end their move in time step
+        //  stepi: a gather (mobileOnly) right after the cloud's move then
+        //  takes what it reads of them from the notes, written while each
+        //  particle was in the cache, instead of a pass over the cloud
+        void startNotes(const label stepi);
+
+        //- Note a particle that ended its move on this processor
+        inline void noteMoved(const colloidParticle& p);
+
         //- The pairs (i, j): at least one local, id(i) < id(j), sorted
         const DynamicList<labelPair>& pairs() const { return pairs_; }
 
@@ -146,6 +160,18 @@ public:
 } // End namespace Foam
 
 #include "colloidParticle.H"
+
+inline void Foam::pairNeighbours::noteMoved(const colloidParticle& p)
+{
+    ++nNoted_;
+    if (!p.adsorbed())
+    {
+        local_.append(const_cast<colloidParticle*>(&p));
+        d_.append(p.d());
+        tets_.append(tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()});
+    }
+}
+
 
 inline Foam::vector& Foam::pairNeighbours::U(const label i)
 {
