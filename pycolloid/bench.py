@@ -58,6 +58,7 @@ import numpy as np
 
 from pycolloid import physics
 from pycolloid.errors import PycolloidError, SolverError
+from pycolloid.polymesh import wall_patches
 
 __all__ = ["BenchMesh", "BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
            "measure", "seed_particles"]
@@ -124,26 +125,25 @@ def seed_particles(n: int, lengths: Sequence[float], diameter: float, u_mean: fl
     return np.column_stack([x, np.full(n, diameter), u])
 
 
-def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, n_procs: int = 1,
-               steps: int = 20, fluid: bool = False, seed: int = 1, split: int = 1) -> Path:
+def bench_case(case_dir: Path, n_particles: int, variant: str, mesh: BenchMesh = BenchMesh(), n_procs: int = 1,
+               steps: int = 20, fluid: bool = False, seed: int = 1) -> Path:
     """Write, mesh (and decompose) the benchmark case: micro1 with N seeded particles in frozen flow.
 
     ``variant`` is ``colloidal`` (the scene's physics) or ``plain``
     (colloidal forces, adsorption, collisions and coupling off); stock
     tracking reads either.  ``fluid`` solves the flow instead of freezing it.
-    ``refine`` multiplies the cells across the channel, ``split`` splits
-    each wall face into split x split faces (see `BenchMesh`).
+    ``mesh`` is the scene's or one derived from it (`BenchMesh`).
     """
     from pycolloid.casegen import write_case
     from pycolloid.foamenv import run_tool
-    from pycolloid.polymesh import split_patch_faces, wall_patches
+    from pycolloid.polymesh import split_patch_faces
     from pycolloid.run import fix_processor_cloud_properties
     from pycolloid.scene import Scene
 
     data = _scene_data()
     lengths = data["geometry"]["lengths"]
     cells = list(data["mesh"]["cells"])
-    cells[2] *= refine
+    cells[2] *= mesh.refine
     data["mesh"] = {"cells": cells}
     u_mean = float(data["fluid"]["inlet_velocity"])
     diameter = float(data["injection"]["diameter_mean"])
@@ -171,7 +171,7 @@ def bench_case(case_dir: Path, n_particles: int, variant: str, refine: int = 1, 
 
     _set_entry(case_dir / "system" / "controlDict", "runTimeModifiable", "false")  # no file monitoring
     run_tool(["blockMesh"], case_dir, "blockMesh")
-    split_patch_faces(case_dir, wall_patches(case_dir), split)
+    split_patch_faces(case_dir, list(wall_patches(case_dir)), mesh.split)
     if n_procs > 1:
         run_tool(["decomposePar", "-force"], case_dir, "decomposePar")
         fix_processor_cloud_properties(case_dir)
@@ -333,7 +333,7 @@ def instructions(n_particles: int = 10000, steps: int = 10, warmup: int = 2, mes
             for n in (n_particles, 0):
                 case = root / f"{mesh}-n{n}-{written_as}"
                 if not case.exists():
-                    bench_case(case, n, written_as, spec.refine, steps=warmup + steps, split=spec.split)
+                    bench_case(case, n, written_as, spec, steps=warmup + steps)
                 # The steps after the warm-up (start-up, list building and the first sort in it)
                 counts = [count_instructions(case, SOLVERS[variant], k, solver_dir) for k in (warmup, warmup + steps)]
                 per.append((counts[1] - counts[0]) / steps)
@@ -571,19 +571,6 @@ def _machine() -> dict[str, Any]:
     return info
 
 
-def _wall_faces(case_dir: Path) -> int:
-    from pycolloid import foamfile
-
-    _, boundary = foamfile.read_foam_file(case_dir / "constant" / "polyMesh" / "boundary")
-    entries = boundary if isinstance(boundary, (list, tuple)) else boundary.get(None, [])
-    total = 0
-    items = entries.items() if isinstance(entries, dict) else zip(entries[0::2], entries[1::2], strict=False)
-    for _, d in items:
-        if isinstance(d, dict) and str(d.get("type")) == "wall":
-            total += int(d["nFaces"])
-    return total
-
-
 # --------------------------------------------------------------------------
 # The benchmark
 # --------------------------------------------------------------------------
@@ -630,10 +617,9 @@ def bench(
         key = (c.mesh, c.n_particles, c.n_procs, written_as, c.fluid)
         if key not in cases:
             name = f"{c.mesh}-n{c.n_particles}-np{c.n_procs}-{'fluid' if c.fluid else written_as}"
-            spec = meshes[c.mesh]
-            cases[key] = bench_case(root / name, c.n_particles, written_as, spec.refine, c.n_procs,
-                                    steps=c.steps, fluid=c.fluid, split=spec.split)
-            wall_faces.setdefault(c.mesh, _wall_faces(cases[key]))
+            cases[key] = bench_case(root / name, c.n_particles, written_as, meshes[c.mesh], c.n_procs,
+                                    steps=c.steps, fluid=c.fluid)
+            wall_faces.setdefault(c.mesh, sum(wall_patches(cases[key]).values()))
 
     runs: list[BenchRun] = []
     for rep in range(repeats):

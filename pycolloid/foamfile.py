@@ -517,13 +517,15 @@ _SEPARATOR = "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * *
 _END = "\n// ************************************************************************* //\n"
 
 
-def _header(foam_class: str, object_name: str, location: str | None, format: str) -> str:
+def _header(foam_class: str, object_name: str, location: str | None, format: str, note: str | None = None) -> str:
     if format not in ("ascii", "binary"):
         raise ValueError(f"format must be 'ascii' or 'binary', got {format!r}")
     header: dict[str, Any] = {"version": 2.0, "format": Word(format)}
     if format == "binary":
         header["arch"] = String(ARCH)
     header["class"] = Word(foam_class)
+    if note is not None:
+        header["note"] = String(note)
     if location is not None:
         header["location"] = String(location)
     header["object"] = Word(object_name)
@@ -550,6 +552,21 @@ def foam_file_text(
 ) -> str:
     """Text of an ascii OpenFOAM file: FoamFile header, ``dumps(content)``, end line."""
     return _file_text(content, foam_class, object_name, location, "ascii")
+
+
+def foam_body_file_text(
+    body: str,
+    *,
+    foam_class: str,
+    object_name: str,
+    location: str | None = None,
+    note: str | None = None,
+) -> str:
+    """Text of an ascii OpenFOAM file whose body is written already (a mesh list): header, body, end line.
+
+    ``note`` is the header's note (blockMesh puts the mesh sizes in owner's).
+    """
+    return _header(foam_class, object_name, location, "ascii", note) + body + _END
 
 
 def _write_atomic(path: str | os.PathLike[str], text: str) -> Path:

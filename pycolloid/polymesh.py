@@ -43,7 +43,6 @@ __all__ = ["split_patch_faces", "wall_patches"]
 
 MESH_FILES = ("points", "faces", "owner", "neighbour", "boundary")
 LOCATION = "constant/polyMesh"
-_END = "\n// ************************************************************************* //\n"
 
 Edge = tuple[int, int]
 
@@ -81,10 +80,10 @@ def split_patch_faces(case_dir: Path, patches: Sequence[str], k: int) -> dict[st
     return counts
 
 
-def wall_patches(case_dir: Path) -> list[str]:
-    """Names of the case's patches of type ``wall`` (what `split_patch_faces` refines for the wall search)."""
+def wall_patches(case_dir: Path) -> dict[str, int]:
+    """The case's patches of type ``wall`` and their numbers of faces (what `split_patch_faces` refines)."""
     boundary = foamfile.read_foam_file(Path(case_dir) / "constant" / "polyMesh" / "boundary")[1]
-    return [name for name, entry in _boundary_entries(boundary) if entry.get("type") == "wall"]
+    return {name: int(entry["nFaces"]) for name, entry in _boundary_entries(boundary) if entry.get("type") == "wall"}
 
 
 # --------------------------------------------------------------------------
@@ -301,7 +300,8 @@ def _mesh_texts(mesh: dict[str, Any], new: dict[str, Any], n_cells: int) -> dict
     out = {}
     for name, body in texts.items():
         header = mesh[name + "_header"]
-        out[name] = _file_text(str(header.get("class")), name, body, note if "note" in header else None)
+        out[name] = foamfile.foam_body_file_text(body, foam_class=str(header.get("class")), object_name=name,
+                                                 location=LOCATION, note=note if "note" in header else None)
     return out
 
 
@@ -311,16 +311,6 @@ def _counted(n: int, list_text: str) -> str:
 
 def _labels(a: np.ndarray) -> str:
     return "(\n" + "\n".join(map(str, a.tolist())) + "\n)" if len(a) else "()"
-
-
-def _file_text(foam_class: str, object_name: str, body: str, note: str | None) -> str:
-    """FoamFile header (with the mesh-size note OpenFOAM puts in owner/neighbour, kept current) and body."""
-    header: dict[str, Any] = {"version": 2.0, "format": foamfile.Word("ascii"), "class": foamfile.Word(foam_class)}
-    if note is not None:
-        header["note"] = foamfile.String(note)
-    header["location"] = foamfile.String(LOCATION)
-    header["object"] = foamfile.Word(object_name)
-    return foamfile.dumps({"FoamFile": header}) + "\n" + body + _END
 
 
 def _replace_all(texts: dict[Path, str]) -> None:

@@ -101,7 +101,7 @@ def check_mesh(case: Path) -> str:
 @pytest.fixture(scope="module")
 def channel_mesh(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The bench's microchannel (100 x 12 x 10 cells) as blockMesh wrote it; tests split copies."""
-    return bench_case(tmp_path_factory.mktemp("channel") / "c", 0, "plain", refine=1)
+    return bench_case(tmp_path_factory.mktemp("channel") / "c", 0, "plain")
 
 
 @pytest.fixture
@@ -379,7 +379,7 @@ def test_particles_move_as_on_the_unsplit_mesh(solver: Path, tmp_path: Path) -> 
     """
     results = []
     for name, k in (("plain", 1), ("split", K)):
-        case = bench_case(tmp_path / name, 200, "colloidal", refine=1)
+        case = bench_case(tmp_path / name, 200, "colloidal")
         control = case / "system" / "controlDict"
         control.write_text(re.sub(r"writeInterval\s+\d+;", "writeInterval 20;", control.read_text()))
         split_patch_faces(case, WALLS, k)

@@ -168,7 +168,7 @@ def make_case(root: Path, name: str, scene: dict[str, Any], vertices: np.ndarray
         assert n == 1
         path.write_text(text)
     run_tool(["blockMesh"], case, "blockMesh")
-    split_patch_faces(case, wall_patches(case), split)
+    split_patch_faces(case, list(wall_patches(case)), split)
     return case
 
 

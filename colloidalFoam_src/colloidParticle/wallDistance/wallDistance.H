@@ -26,7 +26,7 @@ Description
     work.  On the list, a face is tested exactly only when a cheap lower
     bound of its distance (its bounding box, and the slab holding its
     triangle fan) does not exclude it; on a flat wall (the list's faces
-    planar, coplanar, one normal) the face holding the foot of the centre
+    planar and coplanar to round-off) the face holding the foot of the centre
     clear of its edges decides alone (no other face of the plane can then
     be as near): the cell's own face, or on a wall side split into several
     faces the one of them whose box holds the foot.  Reaches beyond twice the cell's

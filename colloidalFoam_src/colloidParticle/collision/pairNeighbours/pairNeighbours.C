@@ -206,24 +206,16 @@ void Foam::pairNeighbours::gather
     notedStep_ = -1;
     if (!noted)
     {
-        local_.setSize(cloud.size());
-        d_.setSize(cloud.size());
-        tets_.setSize(cloud.size());
-        label n = 0;
-        for (colloidParticle& p : cloud)
+        local_.clear();
+        d_.clear();
+        tets_.clear();
+        for (const colloidParticle& p : cloud)
         {
             if (!mobileOnly || !p.adsorbed())
             {
-                local_[n] = &p;
-                d_[n] = p.d();
-                tets_[n] =
-                    tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()};
-                ++n;
+                append(p);
             }
         }
-        local_.setSize(n);
-        d_.setSize(n);
-        tets_.setSize(n);
     }
     centres();
 

@@ -98,6 +98,9 @@ class pairNeighbours
         //- The centres of the particles of tets_ (particle::position())
         void centres();
 
+        //- Take a local particle part (what the search reads of it)
+        inline void append(const colloidParticle& p);
+
         //- Append the other processors' particles within reach of this
         //  processor's mesh bounding box
         void exchange(const scalar reach);
@@ -161,14 +164,20 @@ public:
 
 #include "colloidParticle.H"
 
+inline void Foam::pairNeighbours::append(const colloidParticle& p)
+{
+    local_.append(const_cast<colloidParticle*>(&p));
+    d_.append(p.d());
+    tets_.append(tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()});
+}
+
+
 inline void Foam::pairNeighbours::noteMoved(const colloidParticle& p)
 {
     ++nNoted_;
     if (!p.adsorbed())
     {
-        local_.append(const_cast<colloidParticle*>(&p));
-        d_.append(p.d());
-        tets_.append(tet{p.coordinates(), p.cell(), p.tetFace(), p.tetPt()});
+        append(p);
     }
 }
 
