@@ -357,8 +357,8 @@ def instruction_report(quick: bool = False, work_dir: Path | None = None, say: S
             "machine": {**_machine(), **_source_state()},
             "counts": [{**asdict(c), "per_particle_step": c.per_particle_step} for c in counts],
             "growth_with_wall_faces": growth, "ratios": ratios}
-    lines = [f"pycolloid bench --instructions: {SCENE.parent.name}, {n} particles, serial, callgrind "
-             f"(instructions per particle-step: cloud step with N minus with none, over N)", "",
+    lines = [(f"pycolloid bench --instructions: {SCENE.parent.name}, {n} particles, serial, callgrind "
+              f"(instructions per particle-step: cloud step with N minus with none, over N)"), "",
              f"{'mesh':>5} | {'colloidal':>9} {'plain':>7} {'stock':>7} | {'col/stk':>7} {'pln/stk':>7}"]
     for mesh in meshes:
         lines.append(f"{mesh:>5} | {per[('colloidal', mesh)]:>9.0f} {per[('plain', mesh)]:>7.0f} "
@@ -512,8 +512,8 @@ class BenchReport:
 
     def text(self) -> str:
         s = self.summary()
-        lines = [f"pycolloid bench: {SCENE.parent.name} scene, frozen flow, medians of {self.repeats} run(s) "
-                 f"(cost = CPU time per step minus the 0-particle run's, over N; {self.seconds:.0f} s in all)", ""]
+        lines = [(f"pycolloid bench: {SCENE.parent.name} scene, frozen flow, medians of {self.repeats} run(s) "
+                  f"(cost = CPU time per step minus the 0-particle run's, over N; {self.seconds:.0f} s in all)"), ""]
         head = (f"{'np':>2} {'mesh':>5} {'faces':>6} {'N':>7} | {'colloidal':>9} {'plain':>7} {'stock':>7} us/p-step | "
                 f"{'colloidal':>9} {'stock':>7} Mp-steps/s/core | {'col/stk':>7} {'pln/stk':>7}")
         lines += [head, "-" * len(head)]
