@@ -635,7 +635,7 @@ def run_study(
             raise StudyError(f"baseline {_show(dict(baseline))}: not one of the combinations of the varied values")
 
     # Nothing was written before this point.
-    from pycolloid.verify.common import CaseJob, run_cases
+    from pycolloid.batch import CaseJob, run_cases
 
     cases_dir = out_dir / "cases"
     cases_dir.mkdir(parents=True, exist_ok=True)
