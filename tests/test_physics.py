@@ -387,3 +387,33 @@ def test_pair_resting_separation_none_at_high_ionic_strength_and_no_czarnecki() 
     assert p.pair_resting_separation("Gregory", "LSA", concentration=0.1) is None
     with pytest.raises(PycolloidError, match="Czarnecki"):
         p.pair_resting_separation("Czarnecki", "LSA")
+
+
+# --- the surface-properties object ------------------------------------------------
+
+
+def test_surface_properties_object_and_keywords_give_the_same_numbers() -> None:
+    h = np.geomspace(1e-10, 1e-7, 50)
+    kw = {"hamaker": 1.2e-20, "wavelength": 90e-9, "concentration": 0.03, "zeta_p": -0.014, "zeta_w": -0.018}
+    s = p.SurfaceProperties(**kw)
+    for f in (p.colloidal_force, p.colloidal_energy):
+        np.testing.assert_array_equal(f("Gregory", "LSA", h, 0.25e-6, s), f("Gregory", "LSA", h, 0.25e-6, **kw))
+    assert p.energy_barrier("Gregory", "LSA", 0.25e-6, s) == p.energy_barrier("Gregory", "LSA", 0.25e-6, **kw)
+    # a keyword replaces the object's field
+    assert p.energy_barrier("Gregory", "LSA", 0.25e-6, s, concentration=0.05) is None
+    assert p.surface_properties(s, concentration=0.05) == p.SurfaceProperties(**{**kw, "concentration": 0.05})
+
+
+def test_surface_properties_is_checked_when_built_and_frozen() -> None:
+    with pytest.raises(PycolloidError, match="concentration"):
+        p.SurfaceProperties(concentration=-1.0)
+    with pytest.raises(PycolloidError, match="wavelength"):
+        p.SurfaceProperties(wavelength=0.0)
+    with pytest.raises(PycolloidError, match="zeta_w"):
+        p.SurfaceProperties(zeta_w=math.nan)
+    s = p.SurfaceProperties(concentration=0.1)
+    assert s.zetas == (-0.014, -0.018)  # from the table
+    with pytest.raises(AttributeError):
+        s.concentration = 0.01  # type: ignore[misc]
+    with pytest.raises(PycolloidError, match="no tabulated zeta"):
+        _ = p.SurfaceProperties(concentration=0.02).zetas

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -12,6 +14,8 @@ from pycolloid.errors import PycolloidError
 FloatArray = NDArray[np.float64]
 #: What the vectorised functions return: ``np.float64`` for scalar input, else an array.
 Floats = float | FloatArray
+#: Array input of the vectorised functions (their overloads return FloatArray for it, float for a float).
+ArrayInput = NDArray[Any] | Sequence[float] | Sequence[Sequence[float]]
 
 # --- input handling ------------------------------------------------------------
 

@@ -4,12 +4,20 @@ and the barometric (Boltzmann) distribution of a settling sphere."""
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pycolloid.errors import PycolloidError
-from pycolloid.physics._validation import Floats, _out, _positive, _separation
+from pycolloid.physics._validation import (
+    ArrayInput,
+    FloatArray,
+    Floats,
+    _out,
+    _positive,
+    _separation,
+)
 from pycolloid.physics.constants import (
     G_DEFAULT,
     K_B,
@@ -61,6 +69,12 @@ def wall_diffusivities(h: ArrayLike, radius: float, D_inf: float) -> tuple[Float
     return _out(d_inf / np.asarray(wall_drag_normal(x))), _out(d_inf / np.asarray(wall_drag_parallel(x)))
 
 
+@overload
+def wall_diffusivity_drift(h: float, radius: float, D_inf: float) -> float: ...
+@overload
+def wall_diffusivity_drift(h: ArrayInput, radius: float, D_inf: float) -> FloatArray: ...
+@overload
+def wall_diffusivity_drift(h: ArrayLike, radius: float, D_inf: float) -> Floats: ...
 def wall_diffusivity_drift(h: ArrayLike, radius: float, D_inf: float) -> Floats:
     """dD_perp/dz [m/s] at gap h [m]: the drift of position-dependent diffusion (issue 10).
 
@@ -113,6 +127,39 @@ def _barometric(z: ArrayLike, height: float, ell: float, cdf: bool) -> Floats:
     return _out(np.asarray(out, dtype=float))
 
 
+@overload
+def barometric_distribution(
+    z: float,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> float: ...
+@overload
+def barometric_distribution(
+    z: ArrayInput,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> FloatArray: ...
+@overload
+def barometric_distribution(
+    z: ArrayLike,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> Floats: ...
 def barometric_distribution(
     z: ArrayLike,
     height: float,
@@ -135,6 +182,39 @@ def barometric_distribution(
     return _barometric(z, height, sedimentation_length(radius, rho_p, rho, g, T), cdf=False)
 
 
+@overload
+def barometric_cdf(
+    z: float,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> float: ...
+@overload
+def barometric_cdf(
+    z: ArrayInput,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> FloatArray: ...
+@overload
+def barometric_cdf(
+    z: ArrayLike,
+    height: float,
+    radius: float,
+    *,
+    rho_p: float = ...,
+    rho: float = ...,
+    g: float = ...,
+    T: float = ...,
+) -> Floats: ...
 def barometric_cdf(
     z: ArrayLike,
     height: float,

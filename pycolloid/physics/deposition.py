@@ -3,12 +3,20 @@
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pycolloid.errors import PycolloidError
-from pycolloid.physics._validation import FloatArray, Floats, _finite, _out, _positive
+from pycolloid.physics._validation import (
+    ArrayInput,
+    FloatArray,
+    Floats,
+    _finite,
+    _out,
+    _positive,
+)
 
 # --- deposition in channel flow: the Leveque solution (issue 9, item 4) ---------------
 
@@ -27,6 +35,12 @@ def _distance_along_wall(x: ArrayLike) -> FloatArray:
     return arr
 
 
+@overload
+def poiseuille_profile(y: float, gap: float, mean_velocity: float) -> float: ...
+@overload
+def poiseuille_profile(y: ArrayInput, gap: float, mean_velocity: float) -> FloatArray: ...
+@overload
+def poiseuille_profile(y: ArrayLike, gap: float, mean_velocity: float) -> Floats: ...
 def poiseuille_profile(y: ArrayLike, gap: float, mean_velocity: float) -> Floats:
     """Plane Poiseuille velocity u(y) = 6 U_mean (y/G)(1 - y/G) [m/s], y from the wall at y = 0 to G."""
     y = np.asarray(y, dtype=float)
@@ -41,6 +55,12 @@ def poiseuille_wall_shear_rate(mean_velocity: float, gap: float) -> float:
     return 6.0 * abs(_finite("mean_velocity", mean_velocity)) / _positive("gap", gap)
 
 
+@overload
+def leveque_flux(x: float, n_inf: float, D: float, shear_rate: float) -> float: ...
+@overload
+def leveque_flux(x: ArrayInput, n_inf: float, D: float, shear_rate: float) -> FloatArray: ...
+@overload
+def leveque_flux(x: ArrayLike, n_inf: float, D: float, shear_rate: float) -> Floats: ...
 def leveque_flux(x: ArrayLike, n_inf: float, D: float, shear_rate: float) -> Floats:
     """Deposition flux j(x) = 0.5384 n_inf D^(2/3) gamma^(1/3) x^(-1/3) [1/(m^2 s)] (Leveque 1928).
 
@@ -62,6 +82,12 @@ def leveque_flux(x: ArrayLike, n_inf: float, D: float, shear_rate: float) -> Flo
     )
 
 
+@overload
+def leveque_thickness(x: float, D: float, shear_rate: float) -> float: ...
+@overload
+def leveque_thickness(x: ArrayInput, D: float, shear_rate: float) -> FloatArray: ...
+@overload
+def leveque_thickness(x: ArrayLike, D: float, shear_rate: float) -> Floats: ...
 def leveque_thickness(x: ArrayLike, D: float, shear_rate: float) -> Floats:
     """Concentration boundary-layer thickness delta(x) = (9 D x / gamma)^(1/3) [m] of the Leveque solution.
 
@@ -71,6 +97,12 @@ def leveque_thickness(x: ArrayLike, D: float, shear_rate: float) -> Floats:
     return _out((9.0 * _positive("D", D) * xx / _positive("shear_rate", shear_rate)) ** (1.0 / 3.0))
 
 
+@overload
+def leveque_peclet(x: float, D: float, shear_rate: float) -> float: ...
+@overload
+def leveque_peclet(x: ArrayInput, D: float, shear_rate: float) -> FloatArray: ...
+@overload
+def leveque_peclet(x: ArrayLike, D: float, shear_rate: float) -> Floats: ...
 def leveque_peclet(x: ArrayLike, D: float, shear_rate: float) -> Floats:
     """Local Peclet number Pe_x = gamma x^2 / D of the Leveque problem (our definition).
 

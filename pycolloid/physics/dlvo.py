@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import TypedDict, Unpack, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pycolloid.errors import PycolloidError
 from pycolloid.physics._validation import (
+    ArrayInput,
     FloatArray,
     Floats,
     _finite,
@@ -211,6 +214,30 @@ def _vdw(
     return _out(kernel(_separation(h), a, _finite("hamaker", hamaker), _positive("wavelength", wavelength)))
 
 
+@overload
+def vdw_force(
+    model: str,
+    h: float,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> float: ...
+@overload
+def vdw_force(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> FloatArray: ...
+@overload
+def vdw_force(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> Floats: ...
 def vdw_force(
     model: str,
     h: ArrayLike,
@@ -226,6 +253,30 @@ def vdw_force(
     return _vdw(_VDW_WALL, VDW_MODELS, 0, model, h, _positive("radius", radius), hamaker, wavelength)
 
 
+@overload
+def vdw_energy(
+    model: str,
+    h: float,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> float: ...
+@overload
+def vdw_energy(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> FloatArray: ...
+@overload
+def vdw_energy(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> Floats: ...
 def vdw_energy(
     model: str,
     h: ArrayLike,
@@ -248,6 +299,33 @@ def reduced_radius(a1: float, a2: float) -> float:
     return a1 * a2 / (a1 + a2)
 
 
+@overload
+def vdw_force_sphere_sphere(
+    model: str,
+    h: float,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> float: ...
+@overload
+def vdw_force_sphere_sphere(
+    model: str,
+    h: ArrayInput,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> FloatArray: ...
+@overload
+def vdw_force_sphere_sphere(
+    model: str,
+    h: ArrayLike,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> Floats: ...
 def vdw_force_sphere_sphere(
     model: str,
     h: ArrayLike,
@@ -268,6 +346,33 @@ def vdw_force_sphere_sphere(
     )
 
 
+@overload
+def vdw_energy_sphere_sphere(
+    model: str,
+    h: float,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> float: ...
+@overload
+def vdw_energy_sphere_sphere(
+    model: str,
+    h: ArrayInput,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> FloatArray: ...
+@overload
+def vdw_energy_sphere_sphere(
+    model: str,
+    h: ArrayLike,
+    a1: float,
+    a2: float,
+    hamaker: float = ...,
+    wavelength: float = ...,
+) -> Floats: ...
 def vdw_energy_sphere_sphere(
     model: str,
     h: ArrayLike,
@@ -355,6 +460,42 @@ def _edl(
     return _out(2.0 * math.pi * a * nkt / kappa**2 * _edl_energy_bracket(model, x, yp, yw))
 
 
+@overload
+def edl_force(
+    model: str,
+    h: float,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> float: ...
+@overload
+def edl_force(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> FloatArray: ...
+@overload
+def edl_force(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> Floats: ...
 def edl_force(
     model: str,
     h: ArrayLike,
@@ -375,6 +516,42 @@ def edl_force(
     return _edl(0, model, h, a, concentration, zeta_p, zeta_w, valence, T, eps_r)
 
 
+@overload
+def edl_energy(
+    model: str,
+    h: float,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> float: ...
+@overload
+def edl_energy(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> FloatArray: ...
+@overload
+def edl_energy(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    concentration: float,
+    zeta_p: float,
+    zeta_w: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> Floats: ...
 def edl_energy(
     model: str,
     h: ArrayLike,
@@ -395,6 +572,45 @@ def edl_energy(
     return _edl(1, model, h, a, concentration, zeta_p, zeta_w, valence, T, eps_r)
 
 
+@overload
+def edl_force_sphere_sphere(
+    model: str,
+    h: float,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> float: ...
+@overload
+def edl_force_sphere_sphere(
+    model: str,
+    h: ArrayInput,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> FloatArray: ...
+@overload
+def edl_force_sphere_sphere(
+    model: str,
+    h: ArrayLike,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> Floats: ...
 def edl_force_sphere_sphere(
     model: str,
     h: ArrayLike,
@@ -415,6 +631,45 @@ def edl_force_sphere_sphere(
     return _edl(0, model, h, reduced_radius(a1, a2), concentration, zeta_1, zeta_2, valence, T, eps_r)
 
 
+@overload
+def edl_energy_sphere_sphere(
+    model: str,
+    h: float,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> float: ...
+@overload
+def edl_energy_sphere_sphere(
+    model: str,
+    h: ArrayInput,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> FloatArray: ...
+@overload
+def edl_energy_sphere_sphere(
+    model: str,
+    h: ArrayLike,
+    a1: float,
+    a2: float,
+    concentration: float,
+    zeta_1: float,
+    zeta_2: float,
+    valence: float = ...,
+    T: float = ...,
+    eps_r: float = ...,
+) -> Floats: ...
 def edl_energy_sphere_sphere(
     model: str,
     h: ArrayLike,
@@ -474,6 +729,48 @@ def _hydrophobic(
     return _out(np.asarray(out, dtype=float))
 
 
+@overload
+def hydrophobic_force(
+    model: str,
+    h: float,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> float: ...
+@overload
+def hydrophobic_force(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> FloatArray: ...
+@overload
+def hydrophobic_force(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> Floats: ...
 def hydrophobic_force(
     model: str,
     h: ArrayLike,
@@ -512,6 +809,48 @@ def hydrophobic_force(
     return _hydrophobic(0, model, h, _positive("radius", radius), kw)
 
 
+@overload
+def hydrophobic_energy(
+    model: str,
+    h: float,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> float: ...
+@overload
+def hydrophobic_energy(
+    model: str,
+    h: ArrayInput,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> FloatArray: ...
+@overload
+def hydrophobic_energy(
+    model: str,
+    h: ArrayLike,
+    radius: float,
+    *,
+    C0: float | None = ...,
+    D0: float | None = ...,
+    K: float | None = ...,
+    C1: float | None = ...,
+    D1: float | None = ...,
+    C2: float | None = ...,
+    D2: float | None = ...,
+) -> Floats: ...
 def hydrophobic_energy(
     model: str,
     h: ArrayLike,
@@ -537,78 +876,204 @@ def hydrophobic_energy(
 # --- total DLVO interaction with a wall --------------------------------------------
 
 
-def _zetas(concentration: float, zeta_p: float | None, zeta_w: float | None) -> tuple[float, float]:
-    if zeta_p is not None and zeta_w is not None:
-        return float(zeta_p), float(zeta_w)
-    tp, tw = zeta_potentials(concentration)
-    return (tp if zeta_p is None else float(zeta_p)), (tw if zeta_w is None else float(zeta_w))
+class SurfaceKeywords(TypedDict, total=False):
+    """The fields of SurfaceProperties as keyword arguments (the older keyword API)."""
+
+    hamaker: float
+    wavelength: float
+    concentration: float
+    zeta_p: float | None
+    zeta_w: float | None
+    valence: float
+    T: float
+    eps_r: float
 
 
+@dataclass(frozen=True)
+class SurfaceProperties:
+    """The electrolyte and the two surfaces of a DLVO interaction, checked once when built.
+
+    hamaker [J] and wavelength [m] set the Van der Waals force; concentration
+    [mol/L], valence, T [K] and eps_r the Debye length; zeta_p and zeta_w [V]
+    the particle's and the wall's (or the second sphere's) zeta potentials.
+    A zeta potential left as None is looked up in ZETA_TABLE for the
+    concentration when it is needed (see zetas).
+    """
+
+    hamaker: float = HAMAKER_DEFAULT
+    wavelength: float = WAVELENGTH_DEFAULT
+    concentration: float = CONCENTRATION_DEFAULT
+    zeta_p: float | None = None
+    zeta_w: float | None = None
+    valence: float = VALENCE_DEFAULT
+    T: float = T_DEFAULT
+    eps_r: float = EPS_R_DEFAULT
+
+    def __post_init__(self) -> None:
+        _finite("hamaker", self.hamaker)
+        _positive("wavelength", self.wavelength)
+        debye_kappa(self.concentration, self.valence, self.T, self.eps_r)  # checks those four
+        for name in ("zeta_p", "zeta_w"):
+            value = getattr(self, name)
+            if value is not None:
+                _finite(name, value)
+
+    @property
+    def zetas(self) -> tuple[float, float]:
+        """(zeta_p, zeta_w) [V], each None taken from ZETA_TABLE for the concentration."""
+        if self.zeta_p is not None and self.zeta_w is not None:
+            return float(self.zeta_p), float(self.zeta_w)
+        tp, tw = zeta_potentials(self.concentration)
+        return (tp if self.zeta_p is None else float(self.zeta_p)), (tw if self.zeta_w is None else float(self.zeta_w))
+
+    @property
+    def kappa(self) -> float:
+        """Debye parameter kappa [1/m] of the electrolyte."""
+        return debye_kappa(self.concentration, self.valence, self.T, self.eps_r)
+
+    def with_zetas(self) -> SurfaceProperties:
+        """The same properties with both zeta potentials filled in (PycolloidError if not tabulated)."""
+        zp, zw = self.zetas
+        return replace(self, zeta_p=zp, zeta_w=zw)
+
+    def vdw_args(self) -> tuple[float, float]:
+        """(hamaker, wavelength): the trailing arguments of vdw_force and vdw_energy."""
+        return self.hamaker, self.wavelength
+
+    def edl_args(self) -> tuple[float, float, float, float, float, float]:
+        """(concentration, zeta_p, zeta_w, valence, T, eps_r): those of edl_force and edl_energy."""
+        zp, zw = self.zetas
+        return self.concentration, zp, zw, self.valence, self.T, self.eps_r
+
+
+def surface_properties(
+    surface: SurfaceProperties | None = None, **properties: Unpack[SurfaceKeywords]
+) -> SurfaceProperties:
+    """surface with the keyword properties replaced, or SurfaceProperties(**properties) without one."""
+    if surface is None:
+        return SurfaceProperties(**properties)
+    if not isinstance(surface, SurfaceProperties):
+        raise PycolloidError(f"surface must be a SurfaceProperties, got {type(surface).__name__}")
+    return replace(surface, **properties) if properties else surface
+
+
+@overload
+def colloidal_energy(
+    vdw: str,
+    edl: str,
+    h: float,
+    radius: float,
+    surface: SurfaceProperties | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> float: ...
+@overload
+def colloidal_energy(
+    vdw: str,
+    edl: str,
+    h: ArrayInput,
+    radius: float,
+    surface: SurfaceProperties | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> FloatArray: ...
+@overload
 def colloidal_energy(
     vdw: str,
     edl: str,
     h: ArrayLike,
     radius: float,
-    *,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    concentration: float = CONCENTRATION_DEFAULT,
-    zeta_p: float | None = None,
-    zeta_w: float | None = None,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    surface: SurfaceProperties | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> Floats: ...
+def colloidal_energy(
+    vdw: str,
+    edl: str,
+    h: ArrayLike,
+    radius: float,
+    surface: SurfaceProperties | None = None,
+    **properties: Unpack[SurfaceKeywords],
 ) -> Floats:
-    """Total DLVO sphere-plate energy V_vdw + V_edl [J] (SPEC 3.1-3.2, no cutoff).
+    """Total DLVO sphere-plate energy V_vdw + V_edl [J] (no cutoff).
 
-    Zeta potentials left as None come from the SPEC 10 table for the concentration.
+    The properties are surface, with any keyword property (hamaker, ...,
+    eps_r: the fields of SurfaceProperties) replacing its value; zeta
+    potentials left as None come from ZETA_TABLE for the concentration.
     """
-    zp, zw = _zetas(concentration, zeta_p, zeta_w)
-    v = vdw_energy(vdw, h, radius, hamaker, wavelength)
-    e = edl_energy(edl, h, radius, concentration, zp, zw, valence, T, eps_r)
+    s = surface_properties(surface, **properties)
+    v = vdw_energy(vdw, h, radius, *s.vdw_args())
+    e = edl_energy(edl, h, radius, *s.edl_args())
     return _out(np.asarray(v + e))
 
 
+@overload
+def colloidal_force(
+    vdw: str,
+    edl: str,
+    h: float,
+    radius: float,
+    surface: SurfaceProperties | None = ...,
+    *,
+    cutoff: float | None = ...,
+    force_limit: float | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> float: ...
+@overload
+def colloidal_force(
+    vdw: str,
+    edl: str,
+    h: ArrayInput,
+    radius: float,
+    surface: SurfaceProperties | None = ...,
+    *,
+    cutoff: float | None = ...,
+    force_limit: float | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> FloatArray: ...
+@overload
 def colloidal_force(
     vdw: str,
     edl: str,
     h: ArrayLike,
     radius: float,
+    surface: SurfaceProperties | None = ...,
     *,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    concentration: float = CONCENTRATION_DEFAULT,
-    zeta_p: float | None = None,
-    zeta_w: float | None = None,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    cutoff: float | None = ...,
+    force_limit: float | None = ...,
+    **properties: Unpack[SurfaceKeywords],
+) -> Floats: ...
+def colloidal_force(
+    vdw: str,
+    edl: str,
+    h: ArrayLike,
+    radius: float,
+    surface: SurfaceProperties | None = None,
+    *,
     cutoff: float | None = None,
     force_limit: float | None = None,
+    **properties: Unpack[SurfaceKeywords],
 ) -> Floats:
-    """Scalar colloidal force F_vdw + F_edl [N] as the solver applies it (SPEC 3, Algorithm 4).
+    """Scalar colloidal force F_vdw + F_edl [N] as the solver applies it (Algorithm 4).
 
-    Zero unless 0 < h < cutoff (cutoff None: the SPEC default 10 d = 20 radius;
+    Zero unless 0 < h < cutoff (cutoff None: the solver's default 10 d = 20 radius;
     math.inf: no cutoff); |F| clipped to force_limit (None: no clipping).
     Unlike the model functions, h may be <= 0 here (the force is then 0).
-    Zeta potentials left as None come from the SPEC 10 table.
+    Properties as in colloidal_energy.
     """
     a = _positive("radius", radius)
     cut = 20.0 * a if cutoff is None else _positive("cutoff", cutoff, allow_inf=True)
     limit = None if force_limit is None else _positive("force_limit", force_limit)
-    zp, zw = _zetas(concentration, zeta_p, zeta_w)
+    s = surface_properties(surface, **properties)
+    edl_args = s.edl_args()
     hh = np.asarray(h, dtype=float)
     out = np.zeros_like(hh)
     inside = (hh > 0.0) & (hh < cut)
     if np.any(inside):
         hi = hh[inside]
-        out[inside] = np.asarray(vdw_force(vdw, hi, a, hamaker, wavelength)) + np.asarray(
-            edl_force(edl, hi, a, concentration, zp, zw, valence, T, eps_r)
+        out[inside] = np.asarray(vdw_force(vdw, hi, a, *s.vdw_args())) + np.asarray(
+            edl_force(edl, hi, a, *edl_args)
         )
-    else:  # still validate the model names and properties
+    else:  # still validate the model names
         _model("vdw", vdw, VDW_MODELS)
         _model("edl", edl, EDL_MODELS)
-        debye_kappa(concentration, valence, T, eps_r)
     if limit is not None:
         out = np.clip(out, -limit, limit)
     return _out(out)

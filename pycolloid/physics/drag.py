@@ -3,14 +3,28 @@
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from pycolloid.physics._validation import FloatArray, Floats, _finite, _out, _positive
+from pycolloid.physics._validation import (
+    ArrayInput,
+    FloatArray,
+    Floats,
+    _finite,
+    _out,
+    _positive,
+)
 from pycolloid.physics.constants import G_DEFAULT
 
 
+@overload
+def reynolds(slip_speed: float, d: float, nu: float) -> float: ...
+@overload
+def reynolds(slip_speed: ArrayInput, d: float, nu: float) -> FloatArray: ...
+@overload
+def reynolds(slip_speed: ArrayLike, d: float, nu: float) -> Floats: ...
 def reynolds(slip_speed: ArrayLike, d: float, nu: float) -> Floats:
     """Particle Reynolds number Re = |U_f - u| d / nu (Eq. 4.12); slip_speed = |U_f - u|."""
     d = _positive("d", d)
@@ -18,12 +32,24 @@ def reynolds(slip_speed: ArrayLike, d: float, nu: float) -> Floats:
     return _out(np.abs(np.asarray(slip_speed, dtype=float)) * d / nu)
 
 
+@overload
+def schiller_naumann(Re: float) -> float: ...
+@overload
+def schiller_naumann(Re: ArrayInput) -> FloatArray: ...
+@overload
+def schiller_naumann(Re: ArrayLike) -> Floats: ...
 def schiller_naumann(Re: ArrayLike) -> Floats:
     """Schiller-Naumann factor f(Re) = 1 + 0.15 Re^0.687 for Re > 0.01, else 1 (SPEC 2, Eq. 4.11)."""
     re = np.asarray(Re, dtype=float)
     return _out(np.where(re > 0.01, 1.0 + 0.15 * np.abs(re) ** 0.687, 1.0))
 
 
+@overload
+def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: float = ...) -> float: ...
+@overload
+def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayInput = ...) -> FloatArray: ...
+@overload
+def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayLike = ...) -> Floats: ...
 def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayLike = 0.0) -> Floats:
     """Drag coefficient per unit mass Dc = (24 nu/d) f(Re) (3/4) rho/(d rho_p) [1/s] (Eq. 4.11).
 
@@ -37,6 +63,12 @@ def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayLik
     return _out(np.asarray(24.0 * nu / d * schiller_naumann(Re) * 0.75 * rho / (d * rho_p)))
 
 
+@overload
+def net_gravity(g: float, rho: float, rho_p: float) -> float: ...
+@overload
+def net_gravity(g: ArrayInput, rho: float, rho_p: float) -> FloatArray: ...
+@overload
+def net_gravity(g: ArrayLike, rho: float, rho_p: float) -> Floats: ...
 def net_gravity(g: ArrayLike, rho: float, rho_p: float) -> Floats:
     """Net gravitational acceleration (1 - rho/rho_p) g, weight minus buoyancy (Eq. 4.8)."""
     rho = _positive("rho", rho)

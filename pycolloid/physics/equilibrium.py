@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
+from typing import Unpack
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -12,27 +14,23 @@ from scipy.optimize import brentq
 
 from pycolloid.physics._validation import FloatArray, Floats, _model, _out, _positive
 from pycolloid.physics.constants import (
-    CONCENTRATION_DEFAULT,
-    EPS_R_DEFAULT,
     G_DEFAULT,
-    HAMAKER_DEFAULT,
     RADIUS_DEFAULT,
     RHO_DEFAULT,
     RHO_P_DEFAULT,
-    T_DEFAULT,
-    VALENCE_DEFAULT,
-    WAVELENGTH_DEFAULT,
 )
 from pycolloid.physics.dlvo import (
     EDL_MODELS,
     VDW_MODELS,
     VDW_SPHERE_SPHERE_MODELS,
-    _zetas,
+    SurfaceKeywords,
+    SurfaceProperties,
     colloidal_energy,
     colloidal_force,
     edl_energy_sphere_sphere,
     edl_force_sphere_sphere,
     reduced_radius,
+    surface_properties,
     vdw_energy_sphere_sphere,
     vdw_force_sphere_sphere,
     zeta_potentials,
@@ -61,41 +59,17 @@ def _root(f: Callable[[float], float], i: int) -> float:
 class _Wall:
     """Uncut DLVO force/energy of one particle-wall configuration, for root finding."""
 
-    def __init__(
-        self,
-        vdw: str,
-        edl: str,
-        radius: float,
-        *,
-        hamaker: float,
-        wavelength: float,
-        concentration: float,
-        zeta_p: float | None,
-        zeta_w: float | None,
-        valence: float,
-        T: float,
-        eps_r: float,
-    ) -> None:
+    def __init__(self, vdw: str, edl: str, radius: float, surface: SurfaceProperties) -> None:
         self.vdw = _model("vdw", vdw, VDW_MODELS)
         self.edl = _model("edl", edl, EDL_MODELS)
         self.a = _positive("radius", radius)
-        zp, zw = _zetas(concentration, zeta_p, zeta_w)
-        self.kw: dict[str, float] = {
-            "hamaker": hamaker,
-            "wavelength": wavelength,
-            "concentration": concentration,
-            "zeta_p": zp,
-            "zeta_w": zw,
-            "valence": valence,
-            "T": T,
-            "eps_r": eps_r,
-        }
+        self.surface = surface.with_zetas()
 
     def force(self, h: ArrayLike) -> Floats:
-        return colloidal_force(self.vdw, self.edl, h, self.a, cutoff=math.inf, **self.kw)
+        return colloidal_force(self.vdw, self.edl, h, self.a, self.surface, cutoff=math.inf)
 
     def energy(self, h: ArrayLike) -> Floats:
-        return colloidal_energy(self.vdw, self.edl, h, self.a, **self.kw)
+        return colloidal_energy(self.vdw, self.edl, h, self.a, self.surface)
 
     def barrier(self) -> tuple[float, float] | None:
         """Outermost local maximum of V: F rises through 0 with h."""
@@ -122,68 +96,31 @@ def energy_barrier(
     vdw: str,
     edl: str,
     radius: float = RADIUS_DEFAULT,
-    *,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    concentration: float = CONCENTRATION_DEFAULT,
-    zeta_p: float | None = None,
-    zeta_w: float | None = None,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    surface: SurfaceProperties | None = None,
+    **properties: Unpack[SurfaceKeywords],
 ) -> tuple[float, float] | None:
-    """DLVO energy barrier (height V [J], position h [m]), or None if V has no maximum (SPEC 3.4).
+    """DLVO energy barrier (height V [J], position h [m]), or None if V has no maximum.
 
     The outermost local maximum of V_vdw + V_edl for 0.01 nm < h < 10 um,
-    located to full double precision as the root of F = -dV/dh.
+    located to full double precision as the root of F = -dV/dh. Properties
+    as in colloidal_energy (surface, keywords replacing its fields).
     """
-    return _Wall(
-        vdw,
-        edl,
-        radius,
-        hamaker=hamaker,
-        wavelength=wavelength,
-        concentration=concentration,
-        zeta_p=zeta_p,
-        zeta_w=zeta_w,
-        valence=valence,
-        T=T,
-        eps_r=eps_r,
-    ).barrier()
+    return _Wall(vdw, edl, radius, surface_properties(surface, **properties)).barrier()
 
 
 def secondary_minimum(
     vdw: str,
     edl: str,
     radius: float = RADIUS_DEFAULT,
-    *,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    concentration: float = CONCENTRATION_DEFAULT,
-    zeta_p: float | None = None,
-    zeta_w: float | None = None,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    surface: SurfaceProperties | None = None,
+    **properties: Unpack[SurfaceKeywords],
 ) -> tuple[float, float] | None:
-    """Secondary minimum (depth, h [m]) beyond the energy barrier, or None (SPEC 3.4).
+    """Secondary minimum (depth, h [m]) beyond the energy barrier, or None.
 
     depth is the total energy V(h) [J] at the minimum: negative for an
     attractive well. Same as resting_separation with g = 0.
     """
-    w = _Wall(
-        vdw,
-        edl,
-        radius,
-        hamaker=hamaker,
-        wavelength=wavelength,
-        concentration=concentration,
-        zeta_p=zeta_p,
-        zeta_w=zeta_w,
-        valence=valence,
-        T=T,
-        eps_r=eps_r,
-    )
+    w = _Wall(vdw, edl, radius, surface_properties(surface, **properties))
     h = w.outermost_stable_root(0.0)
     return None if h is None else (float(w.energy(h)), h)
 
@@ -192,62 +129,46 @@ def resting_separation(
     vdw: str = "Gregory",
     edl: str = "LSA",
     radius: float = RADIUS_DEFAULT,
+    surface: SurfaceProperties | None = None,
     *,
     rho_p: float = RHO_P_DEFAULT,
     rho: float = RHO_DEFAULT,
     g: float = G_DEFAULT,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    zeta_p: float | None = None,
-    zeta_w: float | None = None,
-    concentration: float = CONCENTRATION_DEFAULT,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    **properties: Unpack[SurfaceKeywords],
 ) -> float | None:
-    """Resting separation h* [m] of a particle settling onto a wall ("direct computation", SPEC 3.4).
+    """Resting separation h* [m] of a particle settling onto a wall ("direct computation").
 
     The outermost root of F_vdw(h) + F_edl(h) - (rho_p - rho) V_p g = 0
     beyond the energy barrier (g is the magnitude, directed into the wall),
     solved with brentq to full double precision. None when V has no barrier
     or the weight exceeds the repulsion (the particle reaches the wall), as at
-    0.1 M with the SPEC 10 properties. Omitted arguments: SPEC 10 values;
-    zeta potentials from the SPEC 10 table for the concentration.
+    0.1 M with the default properties. Omitted arguments: the constants'
+    defaults; zeta potentials from ZETA_TABLE for the concentration.
     """
-    w = _Wall(
-        vdw,
-        edl,
-        radius,
-        hamaker=hamaker,
-        wavelength=wavelength,
-        concentration=concentration,
-        zeta_p=zeta_p,
-        zeta_w=zeta_w,
-        valence=valence,
-        T=T,
-        eps_r=eps_r,
-    )
+    w = _Wall(vdw, edl, radius, surface_properties(surface, **properties))
     return w.outermost_stable_root(particle_weight(radius, rho_p, rho, g))
 
 
 class _Pair(_Wall):
-    """Uncut DLVO sphere-sphere force/energy of two spheres (SPEC 3.3), for root finding."""
+    """Uncut DLVO sphere-sphere force/energy of two spheres, for root finding.
 
-    def __init__(self, vdw: str, edl: str, a1: float, a2: float, **kw: float | None) -> None:
-        super().__init__(vdw, edl, reduced_radius(a1, a2), **kw)  # type: ignore[arg-type]
+    surface.zeta_p and surface.zeta_w are the zeta potentials of sphere 1 and sphere 2.
+    """
+
+    def __init__(self, vdw: str, edl: str, a1: float, a2: float, surface: SurfaceProperties) -> None:
+        super().__init__(vdw, edl, reduced_radius(a1, a2), surface)
         _model("vdw", vdw, VDW_SPHERE_SPHERE_MODELS)
         self.a1, self.a2 = float(a1), float(a2)
-        k = self.kw
-        self.vdw_args = (k["hamaker"], k["wavelength"])
-        self.edl_args = (k["concentration"], k["zeta_p"], k["zeta_w"], k["valence"], k["T"], k["eps_r"])
 
     def force(self, h: ArrayLike) -> Floats:
-        return _out(np.asarray(vdw_force_sphere_sphere(self.vdw, h, self.a1, self.a2, *self.vdw_args))
-                    + np.asarray(edl_force_sphere_sphere(self.edl, h, self.a1, self.a2, *self.edl_args)))
+        s = self.surface
+        return _out(np.asarray(vdw_force_sphere_sphere(self.vdw, h, self.a1, self.a2, *s.vdw_args()))
+                    + np.asarray(edl_force_sphere_sphere(self.edl, h, self.a1, self.a2, *s.edl_args())))
 
     def energy(self, h: ArrayLike) -> Floats:
-        return _out(np.asarray(vdw_energy_sphere_sphere(self.vdw, h, self.a1, self.a2, *self.vdw_args))
-                    + np.asarray(edl_energy_sphere_sphere(self.edl, h, self.a1, self.a2, *self.edl_args)))
+        s = self.surface
+        return _out(np.asarray(vdw_energy_sphere_sphere(self.vdw, h, self.a1, self.a2, *s.vdw_args()))
+                    + np.asarray(edl_energy_sphere_sphere(self.edl, h, self.a1, self.a2, *s.edl_args())))
 
 
 def pair_resting_separation(
@@ -255,43 +176,29 @@ def pair_resting_separation(
     edl: str = "LSA",
     a1: float = RADIUS_DEFAULT,
     a2: float = RADIUS_DEFAULT,
+    surface: SurfaceProperties | None = None,
     *,
-    hamaker: float = HAMAKER_DEFAULT,
-    wavelength: float = WAVELENGTH_DEFAULT,
-    concentration: float = CONCENTRATION_DEFAULT,
     zeta_1: float | None = None,
     zeta_2: float | None = None,
-    valence: float = VALENCE_DEFAULT,
-    T: float = T_DEFAULT,
-    eps_r: float = EPS_R_DEFAULT,
+    **properties: Unpack[SurfaceKeywords],
 ) -> float | None:
-    """Resting separation h* [m] of two spheres under their mutual DLVO force alone (SPEC 3.3, 9).
+    """Resting separation h* [m] of two spheres under their mutual DLVO force alone.
 
     The outermost root of F_vdw_ss(h) + F_edl_ss(h) = 0 beyond the energy
     barrier where the force falls through zero (the secondary minimum of the
     pair energy), with the sphere-sphere forms of vdw_force_sphere_sphere and
     edl_force_sphere_sphere (reduced radius a1 a2/(a1 + a2)), solved with
     brentq to full double precision. None without a barrier or a minimum
-    beyond it. Zeta potentials left as None are the particle's of the SPEC 10
-    table for the concentration (identical particles, as the solver's
+    beyond it. zeta_1 and zeta_2 are the spheres' zeta potentials (they
+    replace surface's zeta_p and zeta_w); left as None, the particle's of
+    ZETA_TABLE for the concentration (identical particles, as the solver's
     particle-particle force). Czarnecki has no sphere-sphere form: PycolloidError.
     """
-    if zeta_1 is None or zeta_2 is None:
-        zp = zeta_potentials(concentration)[0]
-        zeta_1 = zp if zeta_1 is None else zeta_1
-        zeta_2 = zp if zeta_2 is None else zeta_2
-    pair = _Pair(
-        vdw,
-        edl,
-        a1,
-        a2,
-        hamaker=hamaker,
-        wavelength=wavelength,
-        concentration=concentration,
-        zeta_p=zeta_1,
-        zeta_w=zeta_2,
-        valence=valence,
-        T=T,
-        eps_r=eps_r,
-    )
-    return pair.outermost_stable_root(0.0)
+    s = surface_properties(surface, **properties)
+    z1 = s.zeta_p if zeta_1 is None else zeta_1
+    z2 = s.zeta_p if zeta_2 is None else zeta_2
+    if z1 is None or z2 is None:
+        zp = zeta_potentials(s.concentration)[0]
+        z1 = zp if z1 is None else z1
+        z2 = zp if z2 is None else z2
+    return _Pair(vdw, edl, a1, a2, replace(s, zeta_p=z1, zeta_w=z2)).outermost_stable_root(0.0)

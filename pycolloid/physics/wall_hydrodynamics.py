@@ -4,12 +4,13 @@ Goldman, Cox & Brenner 1967; O'Neill 1964) and the closed forms the solver uses.
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pycolloid.errors import PycolloidError
-from pycolloid.physics._validation import FloatArray, Floats, _finite, _out
+from pycolloid.physics._validation import ArrayInput, FloatArray, Floats, _finite, _out
 
 # --- hydrodynamic wall corrections (issue 10) ---------------------------------------
 #
@@ -129,6 +130,12 @@ def _brenner_terms(x: FloatArray, n: FloatArray) -> FloatArray:
     return out
 
 
+@overload
+def brenner_series(h_over_a: float, terms: int | None = ...) -> float: ...
+@overload
+def brenner_series(h_over_a: ArrayInput, terms: int | None = ...) -> FloatArray: ...
+@overload
+def brenner_series(h_over_a: ArrayLike, terms: int | None = ...) -> Floats: ...
 def brenner_series(h_over_a: ArrayLike, terms: int | None = None) -> Floats:
     """Exact lambda_perp of a sphere moving perpendicular to a plane wall (Brenner 1961).
 
@@ -178,6 +185,12 @@ def _perp_rational(x: FloatArray) -> tuple[FloatArray, FloatArray]:
     return num / den, (dnum * den - num * dden) / den**2
 
 
+@overload
+def wall_drag_normal(h_over_a: float) -> float: ...
+@overload
+def wall_drag_normal(h_over_a: ArrayInput) -> FloatArray: ...
+@overload
+def wall_drag_normal(h_over_a: ArrayLike) -> Floats: ...
 def wall_drag_normal(h_over_a: ArrayLike) -> Floats:
     """Fast lambda_perp(h/a), the closed form the solver uses (fit to Brenner 1961).
 
@@ -197,6 +210,12 @@ def wall_drag_normal(h_over_a: ArrayLike) -> Floats:
     return _out(1.0 / x + 0.2 * np.log1p(1.0 / x) + r)
 
 
+@overload
+def wall_drag_normal_derivative(h_over_a: float) -> float: ...
+@overload
+def wall_drag_normal_derivative(h_over_a: ArrayInput) -> FloatArray: ...
+@overload
+def wall_drag_normal_derivative(h_over_a: ArrayLike) -> Floats: ...
 def wall_drag_normal_derivative(h_over_a: ArrayLike) -> Floats:
     """d lambda_perp / d(h/a) of wall_drag_normal, analytic (negative: drag falls with distance).
 
@@ -208,6 +227,12 @@ def wall_drag_normal_derivative(h_over_a: ArrayLike) -> Floats:
     return _out(-1.0 / x**2 - 0.2 / (x * (1.0 + x)) + dr)
 
 
+@overload
+def faxen_parallel(h_over_a: float) -> float: ...
+@overload
+def faxen_parallel(h_over_a: ArrayInput) -> FloatArray: ...
+@overload
+def faxen_parallel(h_over_a: ArrayLike) -> Floats: ...
 def faxen_parallel(h_over_a: ArrayLike) -> Floats:
     """Far-field lambda_par of Faxen: 1/(1 - 9/16 r + 1/8 r^3 - 45/256 r^4 - 1/16 r^5), r = a/(h + a).
 
@@ -217,6 +242,12 @@ def faxen_parallel(h_over_a: ArrayLike) -> Floats:
     return _out(1.0 / (1.0 - r * (9.0 / 16.0 - r * r * (1.0 / 8.0 - r * (45.0 / 256.0 + r / 16.0)))))
 
 
+@overload
+def gcb_parallel_lubrication(h_over_a: float, constant: float = ...) -> float: ...
+@overload
+def gcb_parallel_lubrication(h_over_a: ArrayInput, constant: float = ...) -> FloatArray: ...
+@overload
+def gcb_parallel_lubrication(h_over_a: ArrayLike, constant: float = ...) -> Floats: ...
 def gcb_parallel_lubrication(h_over_a: ArrayLike, constant: float = 0.9588) -> Floats:
     """Near-contact lambda_par of Goldman, Cox & Brenner (1967, Part I): -(8/15) ln(h/a) + 0.9588.
 
@@ -226,6 +257,12 @@ def gcb_parallel_lubrication(h_over_a: ArrayLike, constant: float = 0.9588) -> F
     return _out(-8.0 / 15.0 * np.log(_gap_ratio(h_over_a)) + _finite("constant", constant))
 
 
+@overload
+def wall_drag_parallel(h_over_a: float) -> float: ...
+@overload
+def wall_drag_parallel(h_over_a: ArrayInput) -> FloatArray: ...
+@overload
+def wall_drag_parallel(h_over_a: ArrayLike) -> Floats: ...
 def wall_drag_parallel(h_over_a: ArrayLike) -> Floats:
     """Fast lambda_par(h/a) for translation parallel to a plane wall, the solver's closed form.
 
@@ -261,6 +298,12 @@ def wall_drag_parallel(h_over_a: ArrayLike) -> Floats:
     return _out(8.0 / 15.0 * np.log1p(1.0 / x) + num / den)
 
 
+@overload
+def wall_shear_force_factor(h_over_a: float) -> float: ...
+@overload
+def wall_shear_force_factor(h_over_a: ArrayInput) -> FloatArray: ...
+@overload
+def wall_shear_force_factor(h_over_a: ArrayLike) -> Floats: ...
 def wall_shear_force_factor(h_over_a: ArrayLike) -> Floats:
     """Force factor f* on a sphere held fixed in a wall shear flow (Goldman, Cox & Brenner 1967, Part II).
 
