@@ -107,3 +107,21 @@ def test_bad_input_is_refused(scene: Scene) -> None:
         _point_particles(np.array([1e-4]), "linear", steps=3)
     with pytest.raises(PycolloidError, match="downstream"):
         dep.ruckenstein_prieve_flux(scene, [0.0])
+
+
+def test_particles_are_conserved_and_the_scenes_injection_by_volume_feeds_the_walls(scene: Scene) -> None:
+    for flux_weighted in (True, None):  # uniform n_inf across the box, and the scene's own (by volume)
+        r = dep.scene_deposition(scene, [0.01], flux_weighted=flux_weighted, wall_hydrodynamics=True)
+        assert r.injected == pytest.approx(60000.0 / 0.998e-3)
+        assert (sum(r.deposited) + r.outflow) / r.injected == pytest.approx(1.0, abs=1e-4)
+    # Injected uniformly by volume, many particles start on the slow streamlines next to the walls:
+    # over ten times the deposit of a uniform concentration.
+    uniform = dep.scene_deposition(scene, [0.01], flux_weighted=True, wall_hydrodynamics=True)
+    assert sum(r.deposited) > 10.0 * sum(uniform.deposited)
+
+
+def test_supply_layer_share_falls_with_the_layer(scene: Scene) -> None:
+    shares = [dep.supply_layer_share(scene, t, flux_weighted=True, wall_hydrodynamics=True)["bottom"]
+              for t in (5e-6, 10e-6, 20e-6)]
+    assert 1.0 > shares[0] > shares[1] > shares[2] >= 0.0
+    assert 1e-4 < shares[1] < 1e-2  # delta(10 mm) = 6 um: a 10 um layer misses about 0.1 %

@@ -1,4 +1,52 @@
-"""Deposition of Brownian particles onto a channel wall: the Leveque solution."""
+"""Deposition of Brownian particles onto the walls of a plane channel.
+
+Three levels of theory, each a limit of the next:
+
+- Leveque (1928): convective diffusion of point particles in a linear shear
+  flow onto a perfectly absorbing wall, j = n_inf D / (Gamma(4/3) (9 D x/gamma)^(1/3))
+  (leveque_flux, and leveque_flux_of_inlet for particles entering over a stretch of wall).
+- The continuum theory with interactions (Adamczyk & van de Ven 1981), solved
+  by channel_deposition and, for a validated scene, scene_deposition:
+
+      u_p(y) dn/dx = -dJ/dy,   J = -(D_inf/lambda_perp(h)) (dn/dy + n dphi/dy),
+
+  y the particle centre's distance from the bottom wall, h its gap to the
+  nearer wall, u_p the Poiseuille speed at the centre, lambda_perp Brenner's
+  normal drag factor (wall_drag_normal), phi = Phi/kT with Phi the wall
+  potential of both walls plus gravity's W y. Perfect sinks n = 0 at h = H0 a
+  on both walls; the injection enters as a source.
+- The interaction-force boundary layer (Ruckenstein & Prieve 1973): the
+  interaction layer as a first-order surface reaction of rate
+  k_f = D_inf / int [lambda_perp e^phi - 1] dh in series with Leveque transport
+  (ruckenstein_prieve_rate, ruckenstein_prieve_flux).
+
+Discretisation of the continuum theory (details in docs/deposition_theory.md):
+
+- Across the gap, finite volumes on nodes that are geometric in h from each
+  sink (cells_per_decade, 40 by default: 6 % steps, so the Debye length and the
+  Van der Waals well are resolved without thousands of nodes) and uniform
+  (max_spacing, gap/600) in the bulk; one grid spans both walls, so gravity
+  and the two walls' potentials need no matching condition.
+- Between nodes, the flux is exponentially fitted: with J constant across a
+  cell, J = (n_i e^phi_i - n_(i+1) e^phi_(i+1)) / int lambda e^phi / D_inf dy,
+  the integral summed over sub-cells with phi linear on each (exact
+  exponential integration: the Scharfetter-Gummel weights B(t) = t/(e^t - 1)).
+  The flux is exact for any potential step in a cell, so a 20 kT barrier or a
+  200 kT well next to contact needs no extra resolution, and n e^phi = const
+  (equilibrium) is reproduced exactly.
+- Along x, BDF2 on geometric steps from the start of the injection
+  (backward Euler for the first step, after the injection ends and after a
+  step much longer than the one before): L-stable, so the stiff near-wall
+  volumes (tiny speed and width, fast diffusion) are damped instead of
+  ringing as under Crank-Nicolson. The fluxes at the requested x are cubic
+  splines of the nodal values in ln(x - x1).
+- The deposition flux is the exponentially fitted flux into each sink.
+
+Measured (tests/test_deposition_theory.py): Leveque's flux to 3e-4 for a
+linear shear; with the Poiseuille profile to 0.5 % where the layer is thinner
+than 2.5 % of the gap; refinement (4x nodes, 4x steps) changes the
+deposition scene's flux by less than 3e-4, with or without an 18 kT barrier.
+"""
 
 from __future__ import annotations
 
@@ -11,6 +59,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 from scipy.linalg import solve_banded
+from scipy.optimize import brentq
 
 from pycolloid.physics.constants import K_B
 from pycolloid.physics.dlvo import (
@@ -38,7 +87,7 @@ from pycolloid.physics._validation import (
     _positive,
 )
 
-# --- deposition in channel flow: the Leveque solution (issue 9, item 4) ---------------
+# --- deposition in channel flow: the Leveque solution ---------------------------------
 
 #: 1/(9^(1/3) Gamma(4/3)) = 0.5384: j = LEVEQUE_CONSTANT n_inf D^(2/3) gamma^(1/3) x^(-1/3).
 LEVEQUE_CONSTANT: float = 1.0 / (9.0 ** (1.0 / 3.0) * math.gamma(4.0 / 3.0))
@@ -202,6 +251,11 @@ class ChannelDeposition:
     leveque: FloatArray  #: Leveque flux of the same inlet, D_inf and wall shear rate [1/(m^2 s)]
     nodes: int  #: grid points across the gap
     steps: int  #: marching steps along x
+    #: Particle balance per width of channel [1/(m s)], from the marching nodes up to max(x): injected,
+    #: deposited on (bottom, top) (trapezoidal rule in x), and carried on past max(x) (int u n dy).
+    injected: float = 0.0
+    deposited: tuple[float, float] = (0.0, 0.0)
+    outflow: float = 0.0
 
     def ratio(self, wall: str) -> FloatArray:
         """j / j_Leveque along `wall` ("bottom" or "top"); nan where the Leveque flux is 0."""
@@ -425,8 +479,12 @@ def channel_deposition(
     top = _interpolate(xs, x_nodes, j_top, inlet.x1, inlet.x2 if ends_inside else None)
     n_inf = inlet_concentration(inlet, G, U)
     shear = poiseuille_wall_shear_rate(U, G)
+    injected = per_width * (min(1.0, max(0.0, (x_end - inlet.x1) / (inlet.x2 - inlet.x1)))
+                            if inlet.x2 > inlet.x1 else float(x_end > inlet.x1))
     return ChannelDeposition(xs, bottom, top, n_inf, leveque_flux_of_inlet(xs, inlet, n_inf, D, shear),
-                             len(y), len(x_nodes) - 1)
+                             len(y), len(x_nodes) - 1, injected,
+                             (float(np.trapezoid(j_bottom, x_nodes)), float(np.trapezoid(j_top, x_nodes))),
+                             float(np.sum(store * n)))
 
 
 # --- a scene's deposition ------------------------------------------------------------------
@@ -474,8 +532,11 @@ def scene_n_inf(scene: Scene) -> float:
 
 
 def wall_potential(scene: Scene, colloidal: bool = True) -> Callable[[FloatArray], FloatArray]:
-    """phi(h) = Phi(h)/kT of one wall: the scene's Van der Waals, double-layer and hydrophobic energies
-    (uncut, unclipped); zero when colloidal is False or the scene has no colloidal forces."""
+    """phi(h) = Phi(h)/kT of one wall, Phi(h) = int_h^cut F dh' of the force the solver applies: the
+    scene's Van der Waals, double-layer and hydrophobic forces, zero beyond the cutoff (colloidal.cutoff
+    diameters), so Phi(h) = V(h) - V(cut) inside it and 0 beyond. The force limit is not applied (it
+    clips only the well next to contact, where n is 0 anyway). Zero when colloidal is False or the
+    scene has no colloidal forces."""
     ph = scene.physics
     a = scene_radius(scene)
     kT = K_B * scene.colloidal.T
@@ -483,13 +544,22 @@ def wall_potential(scene: Scene, colloidal: bool = True) -> Callable[[FloatArray
         return lambda h: np.zeros_like(np.asarray(h, dtype=float))
     surface = scene_surface(scene)
     constants = dict(scene.colloidal.hydrophobic)
+    cut = 2.0 * a * float(scene.colloidal.cutoff)
+
+    def energy(h: FloatArray) -> FloatArray:
+        v = np.asarray(colloidal_energy(ph.van_der_waals, ph.double_layer, h, a, surface))
+        if ph.hydrophobic != "none":
+            v = v + np.asarray(hydrophobic_energy(ph.hydrophobic, h, a, **constants))
+        return v
+
+    at_cut = float(energy(np.array(cut)))
 
     def phi(h: FloatArray) -> FloatArray:
-        hh = np.maximum(np.asarray(h, dtype=float), 1e-15)
-        v = np.asarray(colloidal_energy(ph.van_der_waals, ph.double_layer, hh, a, surface))
-        if ph.hydrophobic != "none":
-            v = v + np.asarray(hydrophobic_energy(ph.hydrophobic, hh, a, **constants))
-        return v / kT
+        hh = np.asarray(h, dtype=float)
+        inside = hh < cut
+        out = np.zeros_like(hh)
+        out[inside] = (energy(np.maximum(hh[inside], 1e-15)) - at_cut) / kT
+        return out
     return phi
 
 
@@ -514,7 +584,8 @@ def scene_deposition(
     rate and flux weighting), the wall potential (wall_potential; colloidal=False drops it) and
     gravity's linear term (W y/kT, W the net weight along the wall normal; gravity=False drops it).
     wall_hydrodynamics None follows physics.wall_hydrodynamics ("Brenner": Brenner's lambda_perp of
-    wall_drag_normal); True/False force it. convection_factor (default: with wall hydrodynamics)
+    wall_drag_normal, for h/a below physics.wall_hydrodynamics_cutoff as in the solver); True/False
+    force it. convection_factor (default: with wall hydrodynamics)
     multiplies the speed by f*/lambda_par, the speed of a sphere in wall shear flow (the solver's
     correction). flux_weighted None follows injection.flux_weighted; True makes the injected stream's
     concentration uniform (n_inf) across its box, the classical inlet condition. x: distances from the
@@ -527,6 +598,7 @@ def scene_deposition(
     D_inf = K_B * T / (6.0 * math.pi * mu * a)
     hydro = scene.physics.wall_hydrodynamics != "none" if wall_hydrodynamics is None else bool(wall_hydrodynamics)
     factor = hydro if convection_factor is None else bool(convection_factor)
+    cutoff = float(scene.physics.wall_hydrodynamics_cutoff)  # the solver's corrections act for h/a < cutoff
     wall = wall_potential(scene, colloidal)
     g_normal = float(scene.fluid.gravity[1]) if gravity else 0.0
     weight_over_kT = -particle_weight(a, scene.particles.rho_p, scene.fluid.rho, g_normal) / (K_B * T)
@@ -542,9 +614,9 @@ def scene_deposition(
     return channel_deposition(
         xs, gap=gap, mean_velocity=speed, radius=a, D_inf=D_inf, h_sink=scene.physics.H0 * a,
         inlet=inlet, potential=potential, sub_cells=sub_cells,
-        drag_normal=(lambda r: np.asarray(wall_drag_normal(r))) if hydro else None,
-        velocity_factor=(lambda r: np.asarray(wall_shear_force_factor(r)) / np.asarray(wall_drag_parallel(r)))
-        if factor else None,
+        drag_normal=(lambda r: np.where(r < cutoff, wall_drag_normal(r), 1.0)) if hydro else None,
+        velocity_factor=(lambda r: np.where(r < cutoff, np.asarray(wall_shear_force_factor(r))
+                                            / np.asarray(wall_drag_parallel(r)), 1.0)) if factor else None,
         cells_per_decade=cells_per_decade, steps=steps, max_spacing=max_spacing,
     )
 
@@ -673,3 +745,64 @@ def barrier_table(scene: Scene, concentrations: ArrayLike) -> list[BarrierRow]:
         b = energy_barrier(ph.van_der_waals, ph.double_layer, a, s)
         rows.append(BarrierRow(float(c), None if b is None else b[0] / kT, None if b is None else b[1], 1.0 / s.kappa))
     return rows
+
+
+# --- the supply layer: which injected particles can reach a wall ----------------------------
+
+
+def _wall_totals(scene: Scene, inlet: ChannelInlet, x: FloatArray, options: dict[str, bool | None]) -> FloatArray:
+    """Deposition rate per width [1/(m s)] onto (bottom, top) over x, for `inlet` in place of the scene's."""
+    inj, o = scene.injection, scene.geometry.origin
+    assert inj is not None  # scene_inlet has checked it
+    box_min = (inlet.x1 + o[0], inlet.y1 + o[1], inj.box_min[2])
+    box_max = (inlet.x2 + o[0], inlet.y2 + o[1], inj.box_max[2])
+    s = replace(scene, injection=replace(inj, box_min=box_min, box_max=box_max, rate=inlet.rate))
+    r = scene_deposition(s, x, **options)  # type: ignore[arg-type]
+    return np.array([np.trapezoid(r.bottom, x), np.trapezoid(r.top, x)])
+
+
+def supply_layer_share(scene: Scene, thickness: float, **options: bool | None) -> dict[str, float]:
+    """Share of each wall's deposition (over the whole wall) that comes from particles injected with
+    their centre farther than `thickness` [m] from both walls, by scene_deposition (with `options`).
+
+    The problem is linear in the injection: the particles of the middle part of the box, injected at
+    their own share of the rate (flux-weighted or by volume, as the injection), deposit that share.
+    A supply layer of this thickness at each wall then misses this share of the deposition.
+    """
+    length, gap, speed = _channel(scene)
+    inlet = scene_inlet(scene)
+    if flux := options.get("flux_weighted"):
+        inlet = replace(inlet, flux_weighted=bool(flux))
+    t = _positive("thickness", thickness)
+    y1, y2 = max(inlet.y1, t), min(inlet.y2, gap - t)
+    if y2 <= y1:
+        return {"bottom": 0.0, "top": 0.0}
+    if inlet.flux_weighted:
+        fraction = _inlet_stream(replace(inlet, y1=y1, y2=y2), gap, speed) / _inlet_stream(inlet, gap, speed)
+    else:
+        fraction = (y2 - y1) / (inlet.y2 - inlet.y1)
+    middle = replace(inlet, y1=y1, y2=y2, rate=inlet.rate * fraction)
+    x = np.linspace(inlet.x1, length, 2001)[1:]
+    total = _wall_totals(scene, inlet, x, options)
+    part = _wall_totals(scene, middle, x, options)
+    return {"bottom": float(part[0] / total[0]), "top": float(part[1] / total[1])}
+
+
+def supply_layer_thickness(scene: Scene, share: float = 1e-3, **options: bool | None) -> float:
+    """The thinnest near-wall layer [m] (centre distance from each wall) whose particles make all but
+    `share` of each wall's deposition: supply_layer_share = share for the wall that needs the most."""
+    target = _positive("share", share)
+    if target >= 1.0:
+        raise PycolloidError(f"share must be below 1, got {share!r}")
+    gap = _channel(scene)[1]
+    a = scene_radius(scene)
+
+    def excess(t: float) -> float:
+        s = supply_layer_share(scene, t, **options)
+        worst = max(s.values())
+        return math.log(max(worst, 1e-300)) - math.log(target)
+
+    lo, hi = 2.0 * a, 0.5 * gap
+    if excess(lo) <= 0.0:
+        return lo
+    return float(brentq(excess, lo, hi, rtol=1e-3, xtol=1e-9))
