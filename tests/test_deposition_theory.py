@@ -125,3 +125,10 @@ def test_supply_layer_share_falls_with_the_layer(scene: Scene) -> None:
               for t in (5e-6, 10e-6, 20e-6)]
     assert 1.0 > shares[0] > shares[1] > shares[2] >= 0.0
     assert 1e-4 < shares[1] < 1e-2  # delta(10 mm) = 6 um: a 10 um layer misses about 0.1 %
+
+
+def test_supply_layer_thickness_misses_the_share_asked_for(scene: Scene) -> None:
+    t = dep.supply_layer_thickness(scene, 1e-3, flux_weighted=True, wall_hydrodynamics=True)
+    assert 5e-6 < t < 20e-6
+    shares = dep.supply_layer_share(scene, t, flux_weighted=True, wall_hydrodynamics=True)
+    assert max(shares.values()) == pytest.approx(1e-3, rel=1e-2)

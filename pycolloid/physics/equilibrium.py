@@ -190,13 +190,13 @@ def pair_resting_separation(
     edl_force_sphere_sphere (reduced radius a1 a2/(a1 + a2)), solved with
     brentq to full double precision. None without a barrier or a minimum
     beyond it. zeta_1 and zeta_2 are the spheres' zeta potentials (they
-    replace surface's zeta_p and zeta_w); left as None, the particle's of
-    ZETA_TABLE for the concentration (identical particles, as the solver's
+    replace surface's zeta_p and zeta_w); left as None there too, the particle's
+    of ZETA_TABLE for the concentration (identical particles, as the solver's
     particle-particle force). Czarnecki has no sphere-sphere form: PycolloidError.
     """
     s = surface_properties(surface, **properties)
     z1 = s.zeta_p if zeta_1 is None else zeta_1
-    z2 = s.zeta_p if zeta_2 is None else zeta_2
+    z2 = s.zeta_w if zeta_2 is None else zeta_2
     if z1 is None or z2 is None:
         zp = zeta_potentials(s.concentration)[0]
         z1 = zp if z1 is None else z1
