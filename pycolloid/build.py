@@ -30,9 +30,11 @@ from pathlib import Path
 
 from pycolloid.errors import BuildError
 from pycolloid.foamenv import build_dir, cache_dir, solver_path
+from pycolloid.resources import source_dir
 
-#: The source of the C++ library and solver, beside the Python package.
-SOURCE_DIR = Path(__file__).resolve().parent.parent / "colloidalFoam_src"
+#: The source of the C++ library and solver: the checkout's colloidalFoam_src/ beside the
+#: package, else the copy an installed wheel carries (pycolloid/_data/colloidalFoam_src).
+SOURCE_DIR = source_dir()
 
 #: Debian built its OpenFOAM libraries with these options; match them or the ABI breaks.
 WM_SETTINGS = ["WM_MPLIB=SYSTEMOPENMPI", "WM_LABEL_SIZE=32", "WM_PRECISION_OPTION=DP", "WM_COMPILE_OPTION=Opt"]
@@ -361,6 +363,7 @@ def _build_locked(source: Path, say: Say, force: bool) -> BuildResult:
 
     mirror = out / "src"
     changed = mirror_sources(source, mirror)
+    (mirror / "Allwmake").chmod(0o755)  # an installed copy may have lost its executable bit
     say(f"Compiling colloidalFoam ({len(changed)} changed files; log: {log}) ...")
     stamp.unlink(missing_ok=True)
     _run_logged(["./Allwmake"], mirror, env, log, "compiling colloidalFoam")

@@ -74,16 +74,45 @@ def doctor() -> None:
 
 
 @main.command()
-@click.argument("scene", type=click.Path(path_type=Path))
-@click.argument("case_dir", type=click.Path(path_type=Path))
+@click.argument("scene", type=click.Path(path_type=Path), required=False)
+@click.argument("case_dir", type=click.Path(path_type=Path), required=False)
+@click.option("--example", "example", metavar="NAME", default=None,
+              help="Write the shipped scene NAME (see `pycolloid examples`); then give only CASE_DIR.")
 @click.option("--force", is_flag=True, help="Replace an existing case folder.")
 @user_errors
-def new(scene: Path, case_dir: Path, force: bool) -> None:
-    """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE."""
-    from pycolloid.casegen import new_case
+def new(scene: Path | None, case_dir: Path | None, example: str | None, force: bool) -> None:
+    """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE.
 
+    `pycolloid new --example default CASE_DIR` writes a shipped scene instead.
+    """
+    from pycolloid.casegen import new_case
+    from pycolloid.resources import example_scene
+
+    if example is not None:
+        if scene is None or case_dir is not None:
+            raise click.UsageError("with --example NAME give exactly one argument, the case folder: "
+                                   "pycolloid new --example NAME CASE_DIR")
+        scene, case_dir = example_scene(example), scene
+    elif scene is None or case_dir is None:
+        raise click.UsageError("give SCENE and CASE_DIR (or --example NAME CASE_DIR)")
     path = new_case(scene, case_dir, force=force)
     click.echo(f"wrote case {path}")
+
+
+@main.command()
+@user_errors
+def examples() -> None:
+    """List the shipped scenes (`pycolloid new --example NAME CASE_DIR` writes one)."""
+    from pycolloid.resources import cases_dir, example_description
+    from pycolloid.resources import examples as shipped
+
+    scenes = shipped()
+    if not scenes:
+        raise PycolloidError(f"no shipped scenes found in {cases_dir()}")
+    width = max(len(name) for name in scenes)
+    for name, path in scenes.items():
+        click.echo(f"{name:<{width}}  {example_description(path)}")
+    click.echo(f"({len(scenes)} scenes in {cases_dir()})")
 
 
 @main.command()
@@ -116,11 +145,18 @@ def forces(out_dir: Path) -> None:
 @click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
 @click.option("--np", "n_procs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Number of MPI ranks (decomposePar, mpirun, reconstructPar when > 1).")
+@click.option("--hostfile", type=click.Path(path_type=Path, exists=True, dir_okay=False), default=None,
+              help="Open MPI hostfile: run the ranks across these hosts (case and cache on a shared file system).")
 @click.option("--resume", is_flag=True, help="Continue from the latest written time.")
 @click.option("--force", is_flag=True, help="Delete the case's results and run it from the start.")
-@click.option("--progress/--no-progress", default=True, show_default=True, help="Show a progress bar.")
+@click.option("--progress", "progress", type=click.Choice(["auto", "bar", "lines", "none"]), default="auto",
+              show_default=True, help="bar: live bar; lines: a plain line each 10 % or 30 s (logs); "
+              "auto: bar on a terminal, lines otherwise.")
+@click.option("--no-progress", "no_progress", is_flag=True, help="Same as --progress none.")
+@click.option("--quiet", "-q", is_flag=True, help="Print nothing but errors.")
 @user_errors
-def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool) -> None:
+def run(case_dir: Path, n_procs: int, hostfile: Path | None, resume: bool, force: bool, progress: str,
+        no_progress: bool, quiet: bool) -> None:
     """Run colloidalFoam on CASE_DIR: mesh, decompose, solve, reconstruct (logs in CASE_DIR/log.*).
 
     Ctrl-C stops the solver after it writes the current time; --resume continues.
@@ -128,11 +164,13 @@ def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool)
     from pycolloid.run import RunInterrupted, run_case
 
     try:
-        result = run_case(case_dir, np=n_procs, resume=resume, progress=progress, force=force)
+        result = run_case(case_dir, np=n_procs, resume=resume, progress="none" if no_progress else progress,
+                          force=force, quiet=quiet, hostfile=hostfile)
     except RunInterrupted as stop:
         click.secho(str(stop), fg="yellow", err=True)
         sys.exit(130)
-    click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
+    if not quiet:
+        click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
 
 
 @main.command()

@@ -268,22 +268,57 @@ def fix_processor_cloud_properties(case_dir: str | os.PathLike[str], cloud: str 
 # --------------------------------------------------------------------------
 
 
-class SolverProgress:
-    """Parses the solver's output lines; drives a tqdm bar when ``show``."""
+#: Progress styles: a live bar (a terminal), plain lines (logs, CI, batch jobs) or nothing.
+PROGRESS_STYLES = ("bar", "lines", "none")
+#: A plain progress line every LINE_FRACTION of the run or every LINE_SECONDS, whichever comes first.
+LINE_FRACTION = 0.1
+LINE_SECONDS = 30.0
 
-    def __init__(self, start: float, end: float, show: bool, desc: str) -> None:
+
+def progress_style(progress: bool | str = True, quiet: bool = False) -> str:
+    """The style for ``run_case(progress=...)``: True / "auto" means a bar on a terminal, else lines.
+
+    A bar needs both stdout and stderr to be terminals: redirected to a file, piped into
+    ``tee`` or run by a scheduler, its frames would fill the log.
+    """
+    if quiet or progress is False:
+        return "none"
+    if progress is True or progress == "auto":
+        return "bar" if sys.stdout.isatty() and sys.stderr.isatty() else "lines"
+    if progress not in PROGRESS_STYLES:
+        raise PycolloidError(f"progress = {progress!r}: accepted: {', '.join(PROGRESS_STYLES)}, 'auto', True, False")
+    return str(progress)
+
+
+class SolverProgress:
+    """Parses the solver's output lines; shows them as a tqdm bar, as plain lines, or not at all.
+
+    ``show`` is a style of :data:`PROGRESS_STYLES` (True means "bar", False "none").
+    Plain lines go to ``stream`` (stderr) at each tenth of the run or every 30 s of
+    wall time, whichever comes first, with t, particles, adsorbed and the ETA.
+    """
+
+    def __init__(self, start: float, end: float, show: bool | str, desc: str, stream: TextIO | None = None) -> None:
         self.start, self.end = start, end
         self.time = start
         self.counts: dict[str, int] = {}
+        self.desc = desc
+        self.style = {True: "bar", False: "none"}.get(show, show)  # type: ignore[call-overload]
+        self.stream = stream if stream is not None else sys.stderr
         self.bar = None
-        if show:
+        self.lines_written = 0
+        self._clock = _time.monotonic
+        self._started = self._clock()
+        self._last_line_at = self._started
+        self._next_fraction = LINE_FRACTION
+        if self.style == "bar":
             from tqdm import tqdm  # type: ignore[import-untyped]
 
             self.bar = tqdm(
                 total=max(end - start, 0.0),
                 desc=desc,
                 unit="s",
-                file=sys.stderr,
+                file=self.stream,
                 dynamic_ncols=True,
                 bar_format="{desc} {percentage:3.0f}%|{bar}| {postfix} [{elapsed}<{remaining}]",
                 postfix=self._postfix(),
@@ -295,6 +330,27 @@ class SolverProgress:
             if key in self.counts:
                 text += f", {key} {self.counts[key]}"
         return text
+
+    @property
+    def fraction(self) -> float:
+        """Share of the run's simulated time done (0 .. 1)."""
+        span = self.end - self.start
+        return 1.0 if span <= 0 else min(max((self.time - self.start) / span, 0.0), 1.0)
+
+    def eta(self) -> float | None:
+        """Seconds of wall time left at the rate so far; None before any progress."""
+        done = self.fraction
+        if done <= 0:
+            return None
+        return (self._clock() - self._started) * (1 - done) / done
+
+    def line(self) -> str:
+        """One plain progress line: name, percent, t, counts, ETA."""
+        if self.fraction >= 1.0:
+            return f"{self.desc}: 100%  {self._postfix()}  done in {_duration(self._clock() - self._started)}"
+        eta = self.eta()
+        left = "?" if eta is None else _duration(eta)
+        return f"{self.desc}: {100 * self.fraction:3.0f}%  {self._postfix()}  ETA {left}"
 
     def feed(self, line: str) -> None:
         m = _TIME_LINE.match(line)
@@ -318,12 +374,36 @@ class SolverProgress:
             self.bar.n = min(max(t - self.start, 0.0), self.bar.total)
             self.bar.set_postfix_str(self._postfix(), refresh=False)
             self.bar.refresh()
+        elif self.style == "lines" and self.fraction < 1.0:  # the last line comes with close()
+            now = self._clock()
+            if self.fraction >= self._next_fraction - 1e-9 or now - self._last_line_at >= LINE_SECONDS:
+                self._write_line(now)
+
+    def _write_line(self, now: float) -> None:
+        print(self.line(), file=self.stream, flush=True)
+        self.lines_written += 1
+        self._last_line_at = now
+        # the next tenth after the one just passed (several may pass in one step)
+        self._next_fraction = (math.floor(self.fraction / LINE_FRACTION + 1e-9) + 1) * LINE_FRACTION
 
     def close(self, finished: bool) -> None:
         if self.bar is not None:
             if finished:
                 self._advance(self.end)
             self.bar.close()
+        elif self.style == "lines" and finished:
+            self.time = self.end  # the final counts: the solver's last Cloud: line
+            self._write_line(self._clock())
+
+
+def _duration(seconds: float) -> str:
+    """A wall time as 42 s, 3 min 05 s or 2 h 07 min."""
+    s = max(int(round(seconds)), 0)
+    if s < 60:
+        return f"{s} s"
+    if s < 3600:
+        return f"{s // 60} min {s % 60:02d} s"
+    return f"{s // 3600} h {s % 3600 // 60:02d} min"
 
 
 # --------------------------------------------------------------------------
@@ -399,16 +479,63 @@ class _Stopper:
             self.proc.wait()
 
 
-def _solver_command(n_procs: int) -> list[str]:
+def _solver_command(n_procs: int, hostfile: Path | None = None) -> list[str]:
     solver = solver_path()
     if not solver.exists():
         raise SolverError(f"colloidalFoam is not built ({solver} is missing); run `pycolloid build` first")
     stop = ["-opt-switch", f"stopAtWriteNowSignal={int(STOP_SIGNAL)}"]
-    if n_procs == 1:
+    if n_procs == 1:  # one rank runs here, without MPI, whatever the hostfile says
         return [str(solver), *stop]
     if shutil.which("mpirun") is None:
         raise SolverError("mpirun is not installed (Debian package openmpi-bin); needed for np > 1")
-    return ["mpirun", "-np", str(n_procs), str(solver), "-parallel", *stop]
+    return [*mpirun_args(n_procs, hostfile), str(solver), "-parallel", *stop]
+
+
+#: What a rank on another host needs of pycolloid's environment (foamenv.runtime_env): Open MPI's -x.
+EXPORTED_VARIABLES = ("WM_PROJECT_DIR", "LD_LIBRARY_PATH", "PATH")
+
+
+def mpirun_args(n_procs: int, hostfile: Path | None = None) -> list[str]:
+    """``mpirun -np N`` and, across hosts, ``--hostfile FILE`` with the run-time environment exported."""
+    args = ["mpirun", "-np", str(n_procs)]
+    if hostfile is not None:
+        args += ["--hostfile", str(hostfile)]
+        for name in EXPORTED_VARIABLES:
+            args += ["-x", name]
+    return args
+
+
+def hostfile_slots(hostfile: Path) -> int | None:
+    """Total ``slots=N`` of an Open MPI hostfile; None when a host gives none (Open MPI then counts cores)."""
+    if not hostfile.is_file():
+        raise PycolloidError(f"--hostfile {hostfile}: no such file; accepted: an Open MPI hostfile "
+                             "(one host a line, e.g. 'node1 slots=32')")
+    total = 0
+    for raw in hostfile.read_text().splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        m = re.search(r"\bslots\s*=\s*(\d+)", line)
+        if m is None:
+            return None
+        total += int(m.group(1))
+    return total
+
+
+def oversubscription_note(n_procs: int, hostfile: Path | None = None) -> str | None:
+    """A warning when more ranks than cores (or hostfile slots) are asked for, else None.
+
+    Open MPI is allowed to oversubscribe (foamenv.runtime_env): such a run works, but the
+    ranks share cores and the run is slower than with fewer ranks.
+    """
+    if hostfile is not None:
+        slots, where = hostfile_slots(hostfile), f"the {hostfile} slots"
+    else:
+        slots, where = os.cpu_count(), "cores on this machine"
+    if slots is None or n_procs <= slots:
+        return None
+    return (f"warning: --np {n_procs} is more than the {slots} {where}: the ranks share cores "
+            f"(oversubscribed) and run slower than on {slots}")
 
 
 def _stream_solver(args: list[str], case_dir: Path, log: TextIO, progress: SolverProgress) -> tuple[int, int, str]:
@@ -482,8 +609,10 @@ def run_case(
     case_dir: str | os.PathLike[str],
     np: int = 1,
     resume: bool = False,
-    progress: bool = True,
+    progress: bool | str = True,
     force: bool = False,
+    quiet: bool = False,
+    hostfile: str | os.PathLike[str] | None = None,
 ) -> RunResult:
     """Run colloidalFoam on a case, on ``np`` cores; see the module docstring.
 
@@ -491,6 +620,12 @@ def run_case(
     fails, :class:`RunInterrupted` (a KeyboardInterrupt) after Ctrl-C, and
     :class:`PycolloidError` when the case has results and neither ``resume``
     nor ``force`` is given.
+
+    ``progress``: "bar" (tqdm), "lines" (a plain line each tenth of the run or
+    30 s), "none"; True or "auto" is a bar on a terminal and lines otherwise.
+    ``quiet`` shows nothing but errors.  ``hostfile``: an Open MPI hostfile for
+    ranks on several hosts (the case folder and the cache must be on a file
+    system every host sees, at the same path).
     """
     case_dir = Path(case_dir).absolute()
     n_procs = int(np)
@@ -511,10 +646,20 @@ def run_case(
             if state.unreconstructed:
                 run_tool(["reconstructPar", "-newTimes"], case_dir, "reconstructPar")
             return _result(case_dir, n_procs, state.latest, {}, 0.0, ran=False)
-        return _run(case_dir, n_procs, resume and bool(state.result_times), progress, state)
+        launch = _Launch(progress_style(progress, quiet), quiet, Path(hostfile).absolute() if hostfile else None)
+        return _run(case_dir, n_procs, resume and bool(state.result_times), launch, state)
 
 
-def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseState) -> RunResult:
+@dataclass
+class _Launch:
+    """How a run shows itself and where its ranks go."""
+
+    progress: str  #: one of PROGRESS_STYLES
+    quiet: bool  #: no notes on stderr (they still go to the log)
+    hostfile: Path | None = None
+
+
+def _run(case_dir: Path, n_procs: int, resume: bool, launch: _Launch, state: CaseState) -> RunResult:
     started = _time.perf_counter()
     control = case_dir / "system" / "controlDict"
     _set_entry(control, "startFrom", "latestTime" if resume else "startTime")
@@ -522,19 +667,24 @@ def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseStat
         run_tool(["blockMesh"], case_dir, "blockMesh")
     if n_procs > 1:
         note = _set_subdomains(case_dir, n_procs)
-        if note:
+        if note and not launch.quiet:
             print(note, file=sys.stderr, flush=True)
         _decompose(case_dir, n_procs, state, resume)
     elif resume and state.unreconstructed:
         run_tool(["reconstructPar", "-newTimes"], case_dir, "reconstructPar")
         state = case_state(case_dir)
     start = state.latest if resume else state.start_time
-    args = _solver_command(n_procs)
+    args = _solver_command(n_procs, launch.hostfile)
+    crowded = oversubscription_note(n_procs, launch.hostfile) if n_procs > 1 else None
+    if crowded and not launch.quiet:
+        print(crowded, file=sys.stderr, flush=True)
 
     log_path = case_dir / "log.colloidalFoam"
-    progress = SolverProgress(start, state.end_time, show, case_dir.name)
+    progress = SolverProgress(start, state.end_time, launch.progress, case_dir.name)
     catch_up = _catch_up_steps(control, start) if resume else None
     with log_path.open("a" if resume else "w") as log:
+        if crowded:
+            log.write(f"// pycolloid: {crowded}\n")
         if resume:
             log.write(f"\n// pycolloid: resumed from t = {start:g} on {n_procs} rank(s)\n")
         try:
