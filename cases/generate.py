@@ -450,34 +450,52 @@ def _order(scene: dict[str, Any]) -> dict[str, Any]:
 
 def default() -> Case:
     L, H, W = 2e-3, 0.2e-3, 0.2e-3
-    d = 1e-6
+    d = 0.5e-6
+    layer = 2e-6  # the injection layer over the bottom wall
+    zp, zw = ZETA[0.1]
     scene = {
-        "description": "Demo: a short channel with DLVO walls, injection near the inlet and three seeded particles",
+        "description": "Demo: colloids injected near the bottom wall of a short channel deposit by Brownian motion "
+                       "under favourable chemistry",
         "seed": 1,
         "geometry": {"#": "Channel along x: inlet, outlet, walls bottom/top (y), cyclic sides (z).",
                      "kind": "channel", "lengths": Note([L, H, W], "m: length, gap, width")},
         "mesh": {"cells": [40, 8, 4]},
         "fluid": {"nu": NU, "rho": RHO_WATER, "gravity": [0.0, -9.81, 0.0],
-                  "inlet_velocity": Note(0.01, "m/s: 0.2 s to cross the 2 mm")},
+                  "inlet_velocity": Note(0.01, "m/s: 0.2 s to cross the 2 mm on the centreline")},
         "particles": {
             "rho_p": RHO_LATEX,
             "list": [
-                {"position": [0.52e-3, 0.11e-3, 0.07e-3], "diameter": d},
-                {"position": [0.52e-3, 2e-6, 0.12e-3], "diameter": d, "#": "Close to the bottom wall."},
-                {"position": [1.03e-3, 0.155e-3, 0.06e-3], "diameter": 2 * d, "velocity": [0.01, 0.0, 0.0]},
+                {"position": [0.52e-3, 0.11e-3, 0.07e-3], "diameter": 1e-6, "#": "Three seeded particles to follow."},
+                {"position": [0.52e-3, 2e-6, 0.12e-3], "diameter": 1e-6, "#": "Close to the bottom wall."},
+                {"position": [1.03e-3, 0.155e-3, 0.06e-3], "diameter": 2e-6, "velocity": [0.01, 0.0, 0.0]},
             ],
         },
-        "injection": {"model": "perStep", "start": 0.0, "end": 0.3,
-                      "box_min": [0.05e-3, 1e-6, 1e-6], "box_max": [0.15e-3, H - 1e-6, W - 1e-6],
+        "injection": {"#": (f"Latex spheres of d = {d * 1e6:g} um released in a {layer * 1e6:g} um layer over the "
+                            f"bottom wall near the inlet,\nwhere the flow is slow (~1 mm/s): they stay for seconds, "
+                            f"and diffusion carries many of them to the wall."),
+                      "model": "perStep", "start": 0.0, "end": 1.0,
+                      "box_min": [0.05e-3, d, 1e-6], "box_max": [0.15e-3, layer, W - 1e-6],
                       "count_mean": Note(0.5, "particles per time step (about 1000 over the run)"), "count_variance": 0.5,
-                      "velocity_mean": [0.01, 0.0, 0.0], "diameter_mean": d},
+                      "velocity_mean": [0.0, 0.0, 0.0], "diameter_mean": d},
         "walls": {"e": 0.0, "mu": 1.0},
-        **colloidal("Gregory", "LSA", 0.001),
-        "run": {"#": "1500 steps; dt is far below the DLVO stability limit at 0.001 M (~0.016 s).",
-                "dt": 2e-4, "end_time": 0.3, "write_control": "runTime", "write_interval": Note(0.03, "s")},
+        "physics": {"#": ("Brownian motion, Van der Waals + double layer, adsorbed at contact.\n"
+                          "0.1 M NaCl screens the double layer: no energy barrier, so a particle that diffuses to "
+                          "the wall stays\n(favourable deposition)."),
+                    "van_der_waals": "Gregory", "double_layer": "LSA", "brownian": True, "adsorption": True,
+                    "H0": Note(0.002, "adsorbed once h/a <= H0")},
+        "colloidal": {
+            "#": "Latex in NaCl on glass.",
+            "hamaker": Note(HAMAKER, "J"), "wavelength": Note(1e-7, "m"),
+            "concentration": Note(0.1, "mol/L NaCl"),
+            "zeta_particle": Note(zp, "V"), "zeta_wall": Note(zw, "V"),
+            "valence": 1, "T": 298.15, "eps_r": 78.5,
+            "cutoff": Note(10.0, "force evaluated for 0 < h < 10 d"),
+            "force_limit": Note(1e-9, "N, |F| clip"),
+        },
+        "run": {"#": "2000 steps: a few seconds on one core.",
+                "dt": 5e-4, "end_time": 1.0, "write_control": "runTime", "write_interval": Note(0.05, "s")},
     }
-    scene["physics"]["#"] = "Van der Waals + double layer (SPEC 3), adsorption at contact (SPEC 8)."
-    return Case("default", "Default demo scene: runs in about a minute on one core.", scene)
+    return Case("default", "Default demo scene: deposits within seconds on one core.", scene)
 
 
 # --------------------------------------------------------------------------

@@ -202,6 +202,20 @@ def plot(case_dir: Path, out_dir: Path | None) -> None:
         click.echo(str(path))
 
 
+@main.command()
+@click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="Print the numbers as JSON.")
+@user_errors
+def summary(case_dir: Path, as_json: bool) -> None:
+    """Counts (injected, exited, adsorbed), coverage per wall and the deposition rate of a run."""
+    import json
+
+    from pycolloid.results import load_case
+
+    result = load_case(case_dir).summary()
+    click.echo(json.dumps(result.as_dict(), indent=2) if as_json else result.text())
+
+
 # --------------------------------------------------------------------------- #
 # (end of the issue-5 block)
 

@@ -24,9 +24,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
 from pycolloid import foamfile
-from pycolloid.results import CLOUD_NAME, CaseResults, load_case
+from pycolloid.results import CLOUD_NAME, CaseResults, Particles, load_case
 
-__all__ = ["Wall", "plot_case", "walls"]
+__all__ = ["Wall", "coverage_at_write_times", "plot_case", "wall_deposits", "walls"]
 
 AXES = "xyz"
 MAX_TRACKS = 400  # more paths than this make an unreadable picture: a seeded sample is drawn
@@ -188,9 +188,15 @@ def plot_deposition(res: CaseResults, path: Path, ws: list[Wall]) -> Path:
         ax.set_xlim(w.lower[a] * 1e3, w.upper[a] * 1e3)
         ax.set_ylim(w.lower[b] * 1e3, w.upper[b] * 1e3)
         ax.set_aspect("equal")
-        theta = float(np.sum(np.pi * (on.d / 2) ** 2)) / w.area if w.area else float("nan")
+        # Particles under ~2 pixels to scale would not show: mark them with dots as well
+        mm_per_pixel = (w.upper[a] - w.lower[a]) * 1e3 / (fig.get_figwidth() * fig.dpi)
+        marked = len(on) and float(np.max(on.d)) / 2 * 1e3 < 2 * mm_per_pixel
+        if marked:
+            ax.scatter(on.positions[:, a] * 1e3, on.positions[:, b] * 1e3, s=6, c="tab:red", linewidths=0)
+        theta = wall_deposits(on, [w])[w.name][1] if w.area else float("nan")
         ax.set_title(f"wall {w.name} ({AXES[w.axis]} = {w.offset * 1e3:g} mm): {len(on)} adsorbed, "
-                     f"coverage {theta:.3g} at t = {last.time:g} s", fontsize=10)
+                     f"coverage {theta:.3g} at t = {last.time:g} s{' (marked: below a pixel to scale)' if marked else ''}",
+                     fontsize=10)
         ax.set_xlabel(f"{AXES[a]} [mm]")
         ax.set_ylabel(f"{AXES[b]} [mm]")
         if not len(on):
@@ -200,14 +206,25 @@ def plot_deposition(res: CaseResults, path: Path, ws: list[Wall]) -> Path:
     return _save(fig, path)
 
 
-def _coverage_at_write_times(res: CaseResults, ws: list[Wall]) -> dict[str, np.ndarray]:
+def wall_deposits(p: Particles, ws: list[Wall]) -> dict[str, tuple[int, float]]:
+    """Per wall: its adsorbed particles (each counted on the wall nearest it) and their coverage
+    theta = sum of pi a^2 / the wall's area."""
+    ads = p.take(p.adsorbed.astype(bool))
+    which = _nearest_wall(ads.positions, ws)
+    out = {}
+    for k, w in enumerate(ws):
+        mine = which == k
+        theta = float(np.sum(np.pi * (ads.d[mine] / 2) ** 2)) / w.area if w.area else 0.0
+        out[w.name] = (int(np.sum(mine)), theta)
+    return out
+
+
+def coverage_at_write_times(res: CaseResults, ws: list[Wall]) -> dict[str, np.ndarray]:
+    """theta(t) of each wall at the write times (:func:`wall_deposits`)."""
     cov = {w.name: np.zeros(len(res)) for w in ws}
     for i, p in enumerate(res):
-        ads = p.take(p.adsorbed)
-        which = _nearest_wall(ads.positions, ws)
-        for k, w in enumerate(ws):
-            if w.area:
-                cov[w.name][i] = float(np.sum(np.pi * (ads.d[which == k] / 2) ** 2)) / w.area
+        for name, (_, theta) in wall_deposits(p, ws).items():
+            cov[name][i] = theta
     return cov
 
 
@@ -227,7 +244,7 @@ def plot_counts(res: CaseResults, path: Path, ws: list[Wall]) -> Path:
         t = counts["time"]
         top.plot(t, counts["particles"], marker="o", ms=3, label="in domain")
         top.plot(t, counts["adsorbed"], marker="o", ms=3, label="adsorbed")
-        coverage = {f"{w} coverage": v for w, v in _coverage_at_write_times(res, ws).items()}
+        coverage = {f"{w} coverage": v for w, v in coverage_at_write_times(res, ws).items()}
         source = "write times"
     top.set_ylabel("particles")
     top.set_title(f"counts ({source})", fontsize=10)

@@ -42,6 +42,7 @@ __all__ = [
     "match_by_id",
     "read_cloud",
     "read_series",
+    "summarize",
     "time_dirs",
 ]
 
@@ -454,6 +455,10 @@ class CaseResults:
         """The time series of ``postProcessing/<cloud>/*/deposition.dat`` by column name, or None."""
         return read_series(self.case_dir, self.cloud)
 
+    def summary(self) -> RunSummary:
+        """Counts, coverage per wall and the deposition rate with its Poisson error (:func:`summarize`)."""
+        return summarize(self)
+
 
 def load_case(case_dir: str | os.PathLike[str], cloud: str = CLOUD_NAME, source: str = "auto") -> CaseResults:
     """Open a case's results: ``res.times``, ``res[i]`` / ``res.at(t)`` -> :class:`Particles`, ``res.series``."""
@@ -588,3 +593,127 @@ def write_cloud(cloud_dir: str | os.PathLike[str], values: dict[str, np.ndarray]
         cls = ("labelField" if a.dtype.kind in "iub" else "vectorField" if a.ndim == 2 else "scalarField")
         foamfile.write_lagrangian_field(cloud_dir / name, a.astype(np.int64) if cls == "labelField" else a,
                                         foam_class=cls, format=format)
+
+
+# --------------------------------------------------------------------------
+# A run in a few numbers (pycolloid summary, notebooks)
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class WallSummary:
+    """One wall patch at the summary's time."""
+
+    name: str
+    adsorbed: int
+    coverage: float  #: theta = sum of pi a^2 of its adsorbed particles / its area
+    area: float | None  #: [m^2]; None when the mesh does not say
+    flux: float | None  #: adsorbed / (area * duration) [1/(m^2 s)]
+    flux_error: float | None  #: Poisson: sqrt(adsorbed) / (area * duration)
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """What a run did, from the postProcessing table (else from the last write time).
+
+    The deposition rate is the mean over the run, adsorbed / duration; the
+    adsorptions are taken as a Poisson process, so its standard error is
+    sqrt(adsorbed) / duration (relative error 1 / sqrt(adsorbed)).
+    """
+
+    case_dir: Path
+    start_time: float
+    time: float  #: the time the counts are of
+    initial: int | None  #: particles at the start (seeded)
+    injected: int | None
+    exited: int | None
+    in_domain: int
+    adsorbed: int
+    walls: list[WallSummary]
+    source: str  #: "postProcessing table" or "write times"
+
+    @property
+    def duration(self) -> float:
+        return self.time - self.start_time
+
+    @property
+    def deposition_rate(self) -> float:
+        """Adsorbed particles per second over the run."""
+        return self.adsorbed / self.duration if self.duration > 0 else math.nan
+
+    @property
+    def deposition_rate_error(self) -> float:
+        """Poisson standard error of :attr:`deposition_rate`."""
+        return math.sqrt(self.adsorbed) / self.duration if self.duration > 0 else math.nan
+
+    def as_dict(self) -> dict[str, object]:
+        """Plain values (for JSON, pandas)."""
+        return {
+            "case": str(self.case_dir), "start_time": self.start_time, "time": self.time,
+            "initial": self.initial, "injected": self.injected, "exited": self.exited,
+            "in_domain": self.in_domain, "adsorbed": self.adsorbed,
+            "deposition_rate": self.deposition_rate, "deposition_rate_error": self.deposition_rate_error,
+            "walls": {w.name: {"adsorbed": w.adsorbed, "coverage": w.coverage, "area": w.area, "flux": w.flux,
+                               "flux_error": w.flux_error} for w in self.walls},
+            "source": self.source,
+        }
+
+    def text(self) -> str:
+        def count(v: int | None) -> str:
+            return "?" if v is None else str(v)
+
+        lines = [f"{self.case_dir.name}: t = {self.start_time:g} .. {self.time:g} s ({self.source})",
+                 f"  injected {count(self.injected)}, initial {count(self.initial)}, exited {count(self.exited)}, "
+                 f"in the domain {self.in_domain}, adsorbed {self.adsorbed}"]
+        rel = f" ({100 / math.sqrt(self.adsorbed):.0f} %)" if self.adsorbed else ""
+        lines.append(f"  deposition rate {self.deposition_rate:.4g} +- {self.deposition_rate_error:.2g} "
+                     f"particles/s{rel} (Poisson error)")
+        for w in self.walls:
+            flux = (f", flux {w.flux:.4g} +- {w.flux_error:.2g} 1/(m^2 s)"
+                    if w.flux is not None and w.flux_error is not None else "")
+            lines.append(f"  {w.name}: adsorbed {w.adsorbed}, coverage theta = {w.coverage:.3g}{flux}")
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.text()
+
+
+def summarize(res: CaseResults) -> RunSummary:
+    """A :class:`RunSummary` of a case: the table's last row, or the last write time's cloud."""
+    from pycolloid.plot import wall_deposits, walls  # the wall geometry (nothing is drawn)
+
+    control = res.case_dir / "system" / "controlDict"
+    start = float(foamfile.read_foam_file(control)[1].get("startTime", 0.0)) if control.is_file() else 0.0
+    planes = walls(res.case_dir)
+    areas = {w.name: w.area for w in planes}
+    series = res.series
+    if series is not None and "time" in series and len(series["time"]):
+        last = {name: values[-1] for name, values in series.items()}
+
+        def column(name: str) -> int | None:
+            return int(last[name]) if name in last and np.isfinite(last[name]) else None
+
+        names = [c[: -len("_count")] for c in series if c.endswith("_count")]
+        wall_counts = {n: (column(f"{n}_count") or 0, float(last.get(f"{n}_coverage", math.nan))) for n in names}
+        time, source = float(last["time"]), "postProcessing table"
+        in_domain, adsorbed = column("inDomain"), column("adsorbed")
+        initial, injected, exited = column("initial"), column("injected"), column("exited")
+        if in_domain is None or adsorbed is None:
+            raise PycolloidError(f"{res.case_dir}: the deposition table has no inDomain/adsorbed columns")
+    else:
+        if not len(res):
+            raise PycolloidError(f"{res.case_dir}: no results yet (no write times, no postProcessing table)")
+        p = res[-1]
+        time, source = float(p.time), "write times"
+        in_domain, adsorbed = len(p), int(p.adsorbed.sum())
+        initial = injected = exited = None
+        wall_counts = wall_deposits(p, planes) if planes else {}
+    duration = time - start
+    summaries = []
+    for name, (n, theta) in wall_counts.items():
+        area = areas.get(name)
+        ok = area is not None and area > 0 and duration > 0
+        summaries.append(WallSummary(name, n, theta, area,
+                                     n / (area * duration) if ok else None,  # type: ignore[operator]
+                                     math.sqrt(n) / (area * duration) if ok else None))  # type: ignore[operator]
+    return RunSummary(res.case_dir, start, time, initial, injected, exited, in_domain, adsorbed, summaries, source)

@@ -233,13 +233,14 @@ def test_particle_properties_follow_the_contract(tmp_path: Path) -> None:
     # docs/particleProperties.md: exactly these keys
     case = new_case(ROOT / "cases" / "default" / "scene.toml", tmp_path / "case")
     _, p = foamfile.read_foam_file(case / "constant" / "particleProperties")
-    assert set(p) == PARTICLE_PROPERTIES_KEYS
+    assert set(p) == PARTICLE_PROPERTIES_KEYS | {"brownian"}  # the demo has Brownian motion on
+    assert p["brownian"] == {"active": True, "T": 298.15}
     assert set(p["colloidal"]) == COLLOIDAL_KEYS and set(p["injection"]) == INJECTION_KEYS
     assert set(p["adsorption"]) == {"active", "H0"} and set(p["collision"]) == {"model"}
     assert set(p["coupling"]) == {"twoWay"}
-    assert p["colloidal"]["vanDerWaals"] == "Gregory" and p["colloidal"]["zetaWall"] == -0.028
+    assert p["colloidal"]["vanDerWaals"] == "Gregory" and p["colloidal"]["zetaWall"] == -0.018
     assert p["adsorption"]["active"] is True and p["coupling"]["twoWay"] is False
-    assert list(p["injection"]["boxMax"]) == [0.15e-3, 0.199e-3, 0.199e-3]
+    assert list(p["injection"]["boxMax"]) == [0.15e-3, 2e-6, 0.199e-3]
     assert (case / "scene.toml").read_bytes() == (ROOT / "cases" / "default" / "scene.toml").read_bytes()
 
 
