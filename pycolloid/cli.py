@@ -175,6 +175,33 @@ def run(case_dir: Path, n_procs: int, hostfile: Path | None, resume: bool, force
 
 @main.command()
 @click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
+@click.option("--np", "n_procs", type=click.IntRange(min=1), default=1, show_default=True, help="Number of MPI ranks.")
+@click.option("--scheduler", type=click.Choice(["none", "slurm"]), default="none", show_default=True,
+              help="slurm: start the script with #SBATCH lines (submit it with sbatch).")
+@click.option("--hostfile", type=click.Path(path_type=Path, exists=True, dir_okay=False), default=None,
+              help="Open MPI hostfile for mpirun (not needed under Slurm).")
+@click.option("--time", "walltime", default="01:00:00", show_default=True, help="Slurm wall time.")
+@click.option("--partition", default=None, help="Slurm partition.")
+@click.option("--sbatch", "sbatch", multiple=True, metavar="--KEY=VALUE", help="A further #SBATCH option (repeatable).")
+@click.option("--out", "out_file", type=click.Path(path_type=Path, dir_okay=False), default=None,
+              help="Script file  [default: CASE_DIR/run.sbatch for slurm, CASE_DIR/run.sh otherwise]")
+@user_errors
+def script(case_dir: Path, n_procs: int, scheduler: str, hostfile: Path | None, walltime: str, partition: str | None,
+           sbatch: tuple[str, ...], out_file: Path | None) -> None:
+    """Write a standalone bash job script for CASE_DIR: blockMesh, decomposePar, mpirun, reconstructPar.
+
+    It needs no Python on the compute nodes; the case and pycolloid's cache must be on a
+    file system they share.  Run it with `bash SCRIPT` or submit it with `sbatch SCRIPT`.
+    """
+    from pycolloid.jobscript import SlurmOptions, write_job_script
+
+    path = write_job_script(case_dir, n_procs, out_file, scheduler, hostfile,
+                            SlurmOptions(walltime, partition, tuple(sbatch)))
+    click.echo(str(path))
+
+
+@main.command()
+@click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
 @click.option("--out", "out_dir", type=click.Path(path_type=Path), default=None,
               help="Output folder  [default: CASE_DIR/VTK/colloidCloud]")
 @click.option("--tracks", is_flag=True, help="Also write every particle's path as a polyline (tracks.vtp).")
@@ -269,9 +296,13 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
 @click.option("--metric", default=None, help="capture_separation | terminal_velocity | deposition_count  "
               "[default: the one the scene defines]")
 @click.option("--reuse", is_flag=True, help="Keep finished cases of an earlier run with an unchanged scene.")
+@click.option("--slurm-array", "slurm_array", is_flag=True,
+              help="Run nothing: write the cases and OUT/study.sbatch, a Slurm job array with one task per case.")
+@click.option("--slurm-time", "slurm_time", default="01:00:00", show_default=True,
+              help="With --slurm-array: each task's wall time.")
 @user_errors
 def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: Path | None, jobs: int,
-          metric: str | None, reuse: bool) -> None:
+          metric: str | None, reuse: bool, slurm_array: bool, slurm_time: str) -> None:
     """Sweep scene keys; write results.csv, accuracy_cost.png and summary.md.
 
     SCENE is a scene TOML (then --vary is required) or a study definition
@@ -280,6 +311,9 @@ def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: P
     from pycolloid import study as study_module
 
     changes, settings = study_module.parse_vary(vary), study_module.parse_set(fixed)
+    if slurm_array:
+        _study_array(scene, changes, settings, out_dir, slurm_time)
+        return
     if _is_study(scene):
         result = study_module.run_study_file(scene, out_dir, jobs=jobs, vary=changes, set=settings, metric=metric,
                                              reuse=reuse, say=click.echo)
@@ -292,6 +326,26 @@ def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: P
     click.echo(result.table())
     for path in (result.csv, result.plot, result.summary):
         click.echo(str(path))
+
+
+def _study_array(scene: Path, changes: dict[str, list[Any]], settings: dict[str, Any], out_dir: Path | None,
+                 slurm_time: str) -> None:
+    """pycolloid study --slurm-array: the cases and one Slurm job array over them."""
+    from pycolloid import study as study_module
+    from pycolloid.jobscript import SlurmOptions, study_array_script
+
+    if _is_study(scene):
+        definition = study_module.load_study(scene)
+        scene, changes = definition.scene, {**definition.vary, **changes}
+        out = out_dir or Path("results") / "studies" / definition.name
+        settings = {**definition.set, **settings}
+    else:
+        if not changes:
+            raise study_module.StudyError(f"{scene}: a scene needs --vary KEY=V1,V2,... (or give a study file with [study])")
+        out = out_dir or Path("results") / "studies" / scene.resolve().parent.name
+    script, cases = study_array_script(scene, changes, out, set=settings, slurm=SlurmOptions(slurm_time))
+    click.echo(f"{len(cases)} cases in {out / 'cases'}")
+    click.echo(f"{script}  (submit: sbatch {script}; one array task per case)")
 
 
 def _is_study(path: Path) -> bool:
