@@ -86,7 +86,7 @@ def advise(scene: Scene) -> Advice:
     speed = flow_speed(scene)
     length = float(min(scene.geometry.lengths))
     tau_p = physics.particle_relaxation_time(d, scene.particles.rho_p, fluid.rho, fluid.nu)
-    diffusivity = physics.K_B * scene.colloidal.T / (3 * math.pi * mu * d)  # Stokes-Einstein, SPEC 9
+    diffusivity = physics.stokes_einstein(d, mu, T=scene.colloidal.T)
     weight = abs(physics.particle_weight(a, scene.particles.rho_p, fluid.rho, g))
     slip = max(u_settle, 1e-300)
     drag = 3 * math.pi * mu * d * slip  # Stokes drag at the settling slip
@@ -138,20 +138,122 @@ def advise(scene: Scene) -> Advice:
         rec.append(f"particle Courant number <= 1: dt <= {dt_courant:.3g} s")
     if n["Stokes number tau_p U / L"] < 1e-3:
         rec.append("Stokes number << 1: particles follow the flow; inertia is negligible (implicit drag handles any dt)")
-    if n["Peclet (settling) u_t a / D"] < 10:
-        rec.append("settling Peclet < 10: Brownian motion matters (switch it on when available)")
-    else:
-        rec.append("settling Peclet >= 10: Brownian motion is a small correction")
-    loading = _mass_loading(scene)
+    rec.append(_brownian_advice(scene, n["Peclet (settling) u_t a / D"], diffusivity))
+    residence = residence_time(scene)
+    n["residence time [s]"] = residence
+    in_flight = injected_in_domain(scene, residence)
+    n["injected particles in the domain"] = in_flight
+    loading = mass_loading(scene, in_flight)
     n["particle mass loading"] = loading
+    what = "seeded and injected particles" if scene.injection is not None else "seeded particles"
     if loading < 1e-3:
-        rec.append(f"mass loading {loading:.2g} < 1e-3: one-way coupling is enough")
+        rec.append(f"mass loading {loading:.2g} < 1e-3 ({what}): one-way coupling is enough")
     else:
-        rec.append(f"mass loading {loading:.2g}: two-way coupling may matter")
+        rec.append(f"mass loading {loading:.2g} ({what}): two-way coupling may matter")
+    rec += _accelerations(scene, residence, diffusivity, u_settle)
     return advice
 
 
-def _mass_loading(scene: Scene) -> float:
+def _brownian_advice(scene: Scene, peclet: float, diffusivity: float) -> str:
+    on = scene.physics.brownian
+    if peclet < 10:
+        return (f"settling Peclet < 10: Brownian motion matters (D = {diffusivity:.3g} m^2/s); "
+                + ("it is on" if on else "switch it on: [physics] brownian = true"))
+    return ("settling Peclet >= 10: Brownian motion is a small correction"
+            + ("; it is on (it costs a random kick per particle-step)" if on else ""))
+
+
+def injection_rate(scene: Scene) -> float:
+    """Particles injected per second: the Poisson rate, or the mean count per step over dt."""
+    inj = scene.injection
+    if inj is None:
+        return 0.0
+    return inj.rate if inj.model == "poisson" else inj.count_mean / scene.run.dt
+
+
+def local_speed(scene: Scene, point: np.ndarray) -> float:
+    """The fluid speed at ``point``: in a channel the developed plane Poiseuille profile of the mean
+    speed U across the walls' gap, u = 6 U eta (1 - eta) with eta = y / gap; elsewhere U."""
+    speed = flow_speed(scene)
+    walls = scene.geometry.walls()
+    if scene.geometry.kind != "channel" or not walls:
+        return speed
+    axis = walls[0].axis
+    gap = float(scene.geometry.lengths[axis])
+    eta = min(max((float(point[axis]) - float(scene.geometry.lower[axis])) / gap, 0.0), 1.0)
+    return 6 * speed * eta * (1 - eta)
+
+
+def residence_time(scene: Scene) -> float:
+    """How long an injected particle stays: from the injection box's centre to the far end of the
+    domain along the flow, at the fluid speed there; at most the run (nothing carries it out)."""
+    run_span = scene.run.end_time - scene.run.start_time
+    speed = flow_speed(scene)
+    if speed <= 0:
+        return run_span
+    velocity = np.asarray(scene.fluid.inlet_velocity or scene.fluid.initial_velocity, dtype=float)
+    direction = velocity / speed
+    if scene.injection is not None:
+        start = (np.asarray(scene.injection.box_min) + np.asarray(scene.injection.box_max)) / 2
+    else:
+        start = scene.geometry.lower
+    far = np.where(direction > 0, scene.geometry.upper, scene.geometry.lower)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        along = np.where(direction != 0, (far - start) / direction, np.inf)
+    distance, there = float(np.min(along)), local_speed(scene, start)
+    return min(distance / there, run_span) if there > 0 else run_span
+
+
+def injected_in_domain(scene: Scene, residence: float) -> float:
+    """Injected particles in the domain at the steady state: rate x the time each stays, capped by how
+    long the injection lasts (Little's law, N = rate x residence time)."""
+    inj = scene.injection
+    if inj is None:
+        return 0.0
+    window = max(min(inj.end, scene.run.end_time) - max(inj.start, scene.run.start_time), 0.0)
+    return injection_rate(scene) * min(residence, window)
+
+
+def mass_loading(scene: Scene, injected: float = 0.0) -> float:
+    """Particle mass over fluid mass in the domain: the seeded cloud plus ``injected`` particles of the
+    injection's mean diameter."""
     volume = float(np.prod(scene.geometry.lengths))
     particle_volume = float(np.sum(math.pi * scene.particles.diameters**3 / 6))
+    if scene.injection is not None:
+        particle_volume += injected * math.pi * scene.injection.diameter_mean**3 / 6
     return particle_volume * scene.particles.rho_p / (volume * scene.fluid.rho)
+
+
+def _accelerations(scene: Scene, residence: float, diffusivity: float, u_settle: float) -> list[str]:
+    """Savings that leave the answer unchanged: a steady flow solved once, injection in the supply layer."""
+    out = []
+    one_way = scene.physics.coupling == "oneWay"
+    if scene.fluid.frozen:
+        out.append("steady flow: the fluid is frozen (not solved): the particles' cost only")
+    elif one_way and scene.fluid.profile == "poiseuille":
+        out.append("steady flow: one-way coupling in a developed Poiseuille flow: [fluid] frozen = true "
+                   "skips the fluid solve of every step")
+    elif one_way:
+        out.append("steady flow: with one-way coupling the flow does not depend on the particles; once it is "
+                   "steady, [fluid] profile = \"poiseuille\" and frozen = true skip the fluid solve of every step")
+    inj = scene.injection
+    walls = scene.geometry.walls()
+    if inj is not None and scene.physics.adsorption and walls:
+        # Within a residence time a particle reaches a wall only from within the supply layer:
+        # diffusion sqrt(2 D t) (Einstein) plus settling u_t t, plus its radius
+        a = inj.diameter_mean / 2
+        layer = (math.sqrt(2 * diffusivity * residence) if scene.physics.brownian else 0.0) + u_settle * residence + a
+        axis = walls[0].axis
+        span = float(inj.box_max[axis] - inj.box_min[axis])
+        if span > 0:
+            sides = len({p.face for p in walls if p.axis == axis})
+            reachable = min(sides * layer / span, 1.0)
+            if reachable < 0.5:
+                out.append(f"supply layer: within the residence time ({residence:.3g} s) only particles within "
+                           f"{layer:.3g} m of a wall can reach it; injecting in that layer instead of the "
+                           f"{span:.3g} m of the box saves {100 * (1 - reachable):.3g} % of the particles "
+                           "(the deposits then stand for the box's, scaled by the layer's share of the flux)")
+            else:
+                out.append(f"supply layer: the injection box ({span:.3g} m across) lies within reach of the walls "
+                           f"({layer:.3g} m in the residence time {residence:.3g} s): no saving")
+    return out
