@@ -59,11 +59,12 @@ import numpy as np
 from pycolloid import physics
 from pycolloid.errors import PycolloidError, SolverError
 from pycolloid.polymesh import wall_patches
+from pycolloid.resources import cases_dir
 
 __all__ = ["BenchMesh", "BenchReport", "BenchRun", "InstructionCount", "bench", "bench_case", "count_instructions", "instructions",
            "measure", "seed_particles"]
 
-SCENE = Path(__file__).resolve().parent.parent / "cases" / "micro1" / "scene.toml"
+SCENE = cases_dir() / "micro1" / "scene.toml"  # the checkout's, else the installed copy
 CLOUD = "colloidCloud"
 VARIANTS = ("colloidal", "plain", "stock")
 SOLVERS = {"colloidal": "colloidalFoam", "plain": "colloidalFoam", "stock": "stockParticleFoam"}

@@ -94,7 +94,13 @@ def job_script(case_dir: str | os.PathLike[str], n_procs: int, scheduler: str = 
     Prepares the case for ``n_procs`` as ``pycolloid run --np`` does: its mesh
     (blockMesh) and its decomposeParDict.  The script refuses to run over a case that has results.
     """
-    from pycolloid.run import STOP_SIGNAL, _set_subdomains, case_state, mpirun_args, oversubscription_note
+    from pycolloid.run import (
+        STOP_SIGNAL,
+        _set_subdomains,
+        case_state,
+        mpirun_args,
+        oversubscription_note,
+    )
 
     if scheduler not in SCHEDULERS:
         raise PycolloidError(f"--scheduler {scheduler!r}: accepted: {', '.join(SCHEDULERS)}")
@@ -116,8 +122,7 @@ def job_script(case_dir: str | os.PathLike[str], n_procs: int, scheduler: str = 
     lines += [
         f"# colloidalFoam on {case}, {n_procs} rank(s): written by `pycolloid script`.",
         "# Needs bash, sed, OpenFOAM's tools and Open MPI on the nodes; no Python.",
-        f"# `kill -USR1` to {'mpirun' if n_procs > 1 else 'colloidalFoam'} makes the solver write the current time "
-        "and stop.",
+        f"# `kill -USR1` to {'mpirun' if n_procs > 1 else 'colloidalFoam'} makes the solver write the time and stop.",
         "set -euo pipefail",
         *_environment(),
         f"cd {shlex.quote(str(case))}",
@@ -190,7 +195,7 @@ def study_array_script(scene_path: str | os.PathLike[str], vary: Mapping[str, Se
     from pycolloid.study import _slug, plan_study
 
     _check_solver()
-    planned = plan_study(scene_path, vary, set)
+    planned = plan_study(Path(scene_path), vary, set)
     out = Path(out_dir).absolute()
     cases = []
     for i, (combo, _, scene) in enumerate(planned):

@@ -663,8 +663,8 @@ class RunSummary:
             return "?" if v is None else str(v)
 
         lines = [f"{self.case_dir.name}: t = {self.start_time:g} .. {self.time:g} s ({self.source})",
-                 f"  injected {count(self.injected)}, initial {count(self.initial)}, exited {count(self.exited)}, "
-                 f"in the domain {self.in_domain}, adsorbed {self.adsorbed}"]
+                 (f"  injected {count(self.injected)}, initial {count(self.initial)}, exited {count(self.exited)}, "
+                  f"in the domain {self.in_domain}, adsorbed {self.adsorbed}")]
         rel = f" ({100 / math.sqrt(self.adsorbed):.0f} %)" if self.adsorbed else ""
         lines.append(f"  deposition rate {self.deposition_rate:.4g} +- {self.deposition_rate_error:.2g} "
                      f"particles/s{rel} (Poisson error)")
@@ -680,7 +680,10 @@ class RunSummary:
 
 def summarize(res: CaseResults) -> RunSummary:
     """A :class:`RunSummary` of a case: the table's last row, or the last write time's cloud."""
-    from pycolloid.plot import wall_deposits, walls  # the wall geometry (nothing is drawn)
+    from pycolloid.plot import (  # the wall geometry (nothing is drawn)
+        wall_deposits,
+        walls,
+    )
 
     control = res.case_dir / "system" / "controlDict"
     start = float(foamfile.read_foam_file(control)[1].get("startTime", 0.0)) if control.is_file() else 0.0

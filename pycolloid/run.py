@@ -303,7 +303,7 @@ class SolverProgress:
         self.time = start
         self.counts: dict[str, int] = {}
         self.desc = desc
-        self.style = {True: "bar", False: "none"}.get(show, show)  # type: ignore[call-overload]
+        self.style = ("bar" if show else "none") if isinstance(show, bool) else show
         self.stream = stream if stream is not None else sys.stderr
         self.bar = None
         self.lines_written = 0
@@ -398,7 +398,7 @@ class SolverProgress:
 
 def _duration(seconds: float) -> str:
     """A wall time as 42 s, 3 min 05 s or 2 h 07 min."""
-    s = max(int(round(seconds)), 0)
+    s = max(round(seconds), 0)
     if s < 60:
         return f"{s} s"
     if s < 3600:

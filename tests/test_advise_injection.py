@@ -74,7 +74,7 @@ def test_supply_layer_saving_follows_diffusion_and_settling() -> None:
     data["physics"]["brownian"] = True
     scene = Scene.from_dict(data)
     t = residence_time(scene)
-    d, H = data["injection"]["diameter_mean"], data["geometry"]["lengths"][1]
+    d = data["injection"]["diameter_mean"]
     D = physics.stokes_einstein(d, nu=data["fluid"]["nu"], rho=data["fluid"]["rho"])
     u_t = abs(physics.stokes_terminal_velocity(d, data["particles"]["rho_p"], data["fluid"]["rho"],
                                                data["fluid"]["nu"], 9.81))

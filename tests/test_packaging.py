@@ -56,7 +56,8 @@ def test_the_wheel_carries_the_sources_scenes_and_py_typed(dist: tuple[Path, Pat
     assert not [n for n in names if "lnInclude" in n or n.endswith(".o") or "__pycache__" in n]
     mode = zipfile.ZipFile(wheel).getinfo("pycolloid/_data/colloidalFoam_src/Allwmake").external_attr >> 16
     assert mode & 0o111, oct(mode)  # Allwmake stays executable
-    top = {Path(m).parts[1] for m in tarfile.open(sdist).getnames() if len(Path(m).parts) > 1}
+    with tarfile.open(sdist) as tar:
+        top = {Path(m).parts[1] for m in tar.getnames() if len(Path(m).parts) > 1}
     assert {"colloidalFoam_src", "cases", "studies", "pycolloid", "setup.py", "pyproject.toml"} <= top
 
 
@@ -96,7 +97,7 @@ def test_an_installed_wheel_builds_writes_and_runs(dist: tuple[Path, Path], solv
     doctor = run(str(bin_dir / "pycolloid"), "doctor")
     assert re.search(r"solver: .*\(current\)", doctor.stdout), doctor.stdout
     listed = run(str(bin_dir / "pycolloid"), "examples").stdout
-    assert re.search(r"^default\s", listed, re.M) and re.search(r"^deposition\s", listed, re.M)
+    assert re.search(r"^default\s", listed, re.MULTILINE) and re.search(r"^deposition\s", listed, re.MULTILINE)
 
     run(str(bin_dir / "pycolloid"), "new", "--example", "default", "case")
     control = tmp_path / "case" / "system" / "controlDict"

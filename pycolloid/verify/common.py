@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from pycolloid.errors import PycolloidError
+from pycolloid.resources import cases_dir
 from pycolloid.run import STOP_SIGNAL
 
 __all__ = [
@@ -48,7 +49,7 @@ __all__ = [
 ]
 
 #: The shipped scenes (cases/generate.py writes them).
-CASES_DIR = Path(__file__).resolve().parents[2] / "cases"
+CASES_DIR = cases_dir()  # the checkout's cases/, else the installed copy
 
 Say = Callable[[str], None]
 

@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from pycolloid.resources import studies_dir
 from pycolloid.study import StudyResult, run_study_file
 from pycolloid.verify.common import ExperimentResult, Figure, Say, Table, _quiet, default_workers, fmt
 
@@ -30,7 +31,7 @@ NAME = "studies"
 TITLE = "Speed–accuracy studies: dt, mesh, colloidal cutoff"
 SPEC = "issue 7"
 
-STUDIES_DIR = Path(__file__).resolve().parents[2] / "studies"
+STUDIES_DIR = studies_dir()  # the checkout's studies/, else the installed copy
 STUDIES = ("dt", "mesh", "cutoff")
 
 #: Issue 7: with sub-stepping at dt = 1e-3 s the capture-separation error is below this.
