@@ -74,16 +74,45 @@ def doctor() -> None:
 
 
 @main.command()
-@click.argument("scene", type=click.Path(path_type=Path))
-@click.argument("case_dir", type=click.Path(path_type=Path))
+@click.argument("scene", type=click.Path(path_type=Path), required=False)
+@click.argument("case_dir", type=click.Path(path_type=Path), required=False)
+@click.option("--example", "example", metavar="NAME", default=None,
+              help="Write the shipped scene NAME (see `pycolloid examples`); then give only CASE_DIR.")
 @click.option("--force", is_flag=True, help="Replace an existing case folder.")
 @user_errors
-def new(scene: Path, case_dir: Path, force: bool) -> None:
-    """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE."""
-    from pycolloid.casegen import new_case
+def new(scene: Path | None, case_dir: Path | None, example: str | None, force: bool) -> None:
+    """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE.
 
+    `pycolloid new --example default CASE_DIR` writes a shipped scene instead.
+    """
+    from pycolloid.casegen import new_case
+    from pycolloid.resources import example_scene
+
+    if example is not None:
+        if scene is None or case_dir is not None:
+            raise click.UsageError("with --example NAME give exactly one argument, the case folder: "
+                                   "pycolloid new --example NAME CASE_DIR")
+        scene, case_dir = example_scene(example), scene
+    elif scene is None or case_dir is None:
+        raise click.UsageError("give SCENE and CASE_DIR (or --example NAME CASE_DIR)")
     path = new_case(scene, case_dir, force=force)
     click.echo(f"wrote case {path}")
+
+
+@main.command()
+@user_errors
+def examples() -> None:
+    """List the shipped scenes (`pycolloid new --example NAME CASE_DIR` writes one)."""
+    from pycolloid.resources import cases_dir, example_description
+    from pycolloid.resources import examples as shipped
+
+    scenes = shipped()
+    if not scenes:
+        raise PycolloidError(f"no shipped scenes found in {cases_dir()}")
+    width = max(len(name) for name in scenes)
+    for name, path in scenes.items():
+        click.echo(f"{name:<{width}}  {example_description(path)}")
+    click.echo(f"({len(scenes)} scenes in {cases_dir()})")
 
 
 @main.command()
@@ -116,11 +145,18 @@ def forces(out_dir: Path) -> None:
 @click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
 @click.option("--np", "n_procs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Number of MPI ranks (decomposePar, mpirun, reconstructPar when > 1).")
+@click.option("--hostfile", type=click.Path(path_type=Path, exists=True, dir_okay=False), default=None,
+              help="Open MPI hostfile: run the ranks across these hosts (case and cache on a shared file system).")
 @click.option("--resume", is_flag=True, help="Continue from the latest written time.")
 @click.option("--force", is_flag=True, help="Delete the case's results and run it from the start.")
-@click.option("--progress/--no-progress", default=True, show_default=True, help="Show a progress bar.")
+@click.option("--progress", "progress", type=click.Choice(["auto", "bar", "lines", "none"]), default="auto",
+              show_default=True, help="bar: live bar; lines: a plain line each 10 % or 30 s (logs); "
+              "auto: bar on a terminal, lines otherwise.")
+@click.option("--no-progress", "no_progress", is_flag=True, help="Same as --progress none.")
+@click.option("--quiet", "-q", is_flag=True, help="Print nothing but errors.")
 @user_errors
-def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool) -> None:
+def run(case_dir: Path, n_procs: int, hostfile: Path | None, resume: bool, force: bool, progress: str,
+        no_progress: bool, quiet: bool) -> None:
     """Run colloidalFoam on CASE_DIR: mesh, decompose, solve, reconstruct (logs in CASE_DIR/log.*).
 
     Ctrl-C stops the solver after it writes the current time; --resume continues.
@@ -128,11 +164,40 @@ def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool)
     from pycolloid.run import RunInterrupted, run_case
 
     try:
-        result = run_case(case_dir, np=n_procs, resume=resume, progress=progress, force=force)
+        result = run_case(case_dir, np=n_procs, resume=resume, progress="none" if no_progress else progress,
+                          force=force, quiet=quiet, hostfile=hostfile)
     except RunInterrupted as stop:
         click.secho(str(stop), fg="yellow", err=True)
         sys.exit(130)
-    click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
+    if not quiet:
+        click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
+
+
+@main.command()
+@click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
+@click.option("--np", "n_procs", type=click.IntRange(min=1), default=1, show_default=True, help="Number of MPI ranks.")
+@click.option("--scheduler", type=click.Choice(["none", "slurm"]), default="none", show_default=True,
+              help="slurm: start the script with #SBATCH lines (submit it with sbatch).")
+@click.option("--hostfile", type=click.Path(path_type=Path, exists=True, dir_okay=False), default=None,
+              help="Open MPI hostfile for mpirun (not needed under Slurm).")
+@click.option("--time", "walltime", default="01:00:00", show_default=True, help="Slurm wall time.")
+@click.option("--partition", default=None, help="Slurm partition.")
+@click.option("--sbatch", "sbatch", multiple=True, metavar="--KEY=VALUE", help="A further #SBATCH option (repeatable).")
+@click.option("--out", "out_file", type=click.Path(path_type=Path, dir_okay=False), default=None,
+              help="Script file  [default: CASE_DIR/run.sbatch for slurm, CASE_DIR/run.sh otherwise]")
+@user_errors
+def script(case_dir: Path, n_procs: int, scheduler: str, hostfile: Path | None, walltime: str, partition: str | None,
+           sbatch: tuple[str, ...], out_file: Path | None) -> None:
+    """Write a standalone bash job script for CASE_DIR: blockMesh, decomposePar, mpirun, reconstructPar.
+
+    It needs no Python on the compute nodes; the case and pycolloid's cache must be on a
+    file system they share.  Run it with `bash SCRIPT` or submit it with `sbatch SCRIPT`.
+    """
+    from pycolloid.jobscript import SlurmOptions, write_job_script
+
+    path = write_job_script(case_dir, n_procs, out_file, scheduler, hostfile,
+                            SlurmOptions(walltime, partition, tuple(sbatch)))
+    click.echo(str(path))
 
 
 @main.command()
@@ -162,6 +227,20 @@ def plot(case_dir: Path, out_dir: Path | None) -> None:
 
     for path in plot_case(case_dir, out_dir):
         click.echo(str(path))
+
+
+@main.command()
+@click.argument("case_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="Print the numbers as JSON.")
+@user_errors
+def summary(case_dir: Path, as_json: bool) -> None:
+    """Counts (injected, exited, adsorbed), coverage per wall and the deposition rate of a run."""
+    import json
+
+    from pycolloid.results import load_case
+
+    result = load_case(case_dir).summary()
+    click.echo(json.dumps(result.as_dict(), indent=2) if as_json else result.text())
 
 
 # --------------------------------------------------------------------------- #
@@ -217,9 +296,13 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
 @click.option("--metric", default=None, help="capture_separation | terminal_velocity | deposition_count  "
               "[default: the one the scene defines]")
 @click.option("--reuse", is_flag=True, help="Keep finished cases of an earlier run with an unchanged scene.")
+@click.option("--slurm-array", "slurm_array", is_flag=True,
+              help="Run nothing: write the cases and OUT/study.sbatch, a Slurm job array with one task per case.")
+@click.option("--slurm-time", "slurm_time", default="01:00:00", show_default=True,
+              help="With --slurm-array: each task's wall time.")
 @user_errors
 def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: Path | None, jobs: int,
-          metric: str | None, reuse: bool) -> None:
+          metric: str | None, reuse: bool, slurm_array: bool, slurm_time: str) -> None:
     """Sweep scene keys; write results.csv, accuracy_cost.png and summary.md.
 
     SCENE is a scene TOML (then --vary is required) or a study definition
@@ -228,6 +311,9 @@ def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: P
     from pycolloid import study as study_module
 
     changes, settings = study_module.parse_vary(vary), study_module.parse_set(fixed)
+    if slurm_array:
+        _study_array(scene, changes, settings, out_dir, slurm_time)
+        return
     if _is_study(scene):
         result = study_module.run_study_file(scene, out_dir, jobs=jobs, vary=changes, set=settings, metric=metric,
                                              reuse=reuse, say=click.echo)
@@ -240,6 +326,26 @@ def study(scene: Path, vary: tuple[str, ...], fixed: tuple[str, ...], out_dir: P
     click.echo(result.table())
     for path in (result.csv, result.plot, result.summary):
         click.echo(str(path))
+
+
+def _study_array(scene: Path, changes: dict[str, list[Any]], settings: dict[str, Any], out_dir: Path | None,
+                 slurm_time: str) -> None:
+    """pycolloid study --slurm-array: the cases and one Slurm job array over them."""
+    from pycolloid import study as study_module
+    from pycolloid.jobscript import SlurmOptions, study_array_script
+
+    if _is_study(scene):
+        definition = study_module.load_study(scene)
+        scene, changes = definition.scene, {**definition.vary, **changes}
+        out = out_dir or Path("results") / "studies" / definition.name
+        settings = {**definition.set, **settings}
+    else:
+        if not changes:
+            raise study_module.StudyError(f"{scene}: a scene needs --vary KEY=V1,V2,... (or give a study file with [study])")
+        out = out_dir or Path("results") / "studies" / scene.resolve().parent.name
+    script, cases = study_array_script(scene, changes, out, set=settings, slurm=SlurmOptions(slurm_time))
+    click.echo(f"{len(cases)} cases in {out / 'cases'}")
+    click.echo(f"{script}  (submit: sbatch {script}; one array task per case)")
 
 
 def _is_study(path: Path) -> bool:

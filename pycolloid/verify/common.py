@@ -24,6 +24,7 @@ import numpy as np
 
 from pycolloid.batch import CaseJob, CaseRun, default_workers, json_safe, run_cases
 from pycolloid.errors import PycolloidError
+from pycolloid.resources import cases_dir
 
 __all__ = [
     "CASES_DIR",
@@ -43,7 +44,7 @@ __all__ = [
 ]
 
 #: The shipped scenes (cases/generate.py writes them).
-CASES_DIR = Path(__file__).resolve().parents[2] / "cases"
+CASES_DIR = cases_dir()  # the checkout's cases/, else the installed copy
 
 Say = Callable[[str], None]
 
