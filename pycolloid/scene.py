@@ -31,6 +31,7 @@ __all__ = [
     "CHANNEL_PATCH_NAMES",
     "COLLISION_MODELS",
     "COUPLING_MODELS",
+    "SELF_INDUCED_VELOCITY_METHODS",
     "DOUBLE_LAYER_MODELS",
     "FACES",
     "HYDROPHOBIC_MODELS",
@@ -57,6 +58,8 @@ VAN_DER_WAALS_MODELS = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")  # 
 DOUBLE_LAYER_MODELS = ("none", "constantCharge", "constantPotential", "LSA")  # SPEC 3.2
 COLLISION_MODELS = ("none", "hardSphere")  # SPEC 5
 COUPLING_MODELS = ("oneWay", "twoWay")  # SPEC 6
+#: Correction of a two-way coupled particle's own disturbance of the fluid velocity (coupling selfInducedVelocity)
+SELF_INDUCED_VELOCITY_METHODS = ("discreteGreen", "none")
 WALL_HYDRODYNAMICS_MODELS = ("none", "Brenner")  # issue 10
 HYDROPHOBIC_MODELS = ("none", "exponential", "powerLaw", "doubleExponential")  # SPEC 9
 #: Constants each hydrophobic model needs, as [colloidal] keys hydrophobic_<name> (physics.hydrophobic_force).
@@ -212,6 +215,7 @@ class Physics:
     wall_hydrodynamics_cutoff: float = 100.0  # corrections for h/a below this
     hydrophobic: str = "none"  # hydrophobic force model (SPEC 9)
     particle_particle: bool = False  # colloidal forces between particles too (SPEC 3.3, 9)
+    self_induced_velocity: str = "discreteGreen"  # two-way coupling: the particle's own disturbance removed
 
     @property
     def colloidal_on(self) -> bool:
@@ -716,7 +720,7 @@ def _walls(sec: _Section | None) -> Walls | None:
 
 
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
-                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle")
+                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle", "self_induced_velocity")
 
 
 def _physics(sec: _Section | None) -> Physics | None:
@@ -735,6 +739,7 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.number("wall_hydrodynamics_cutoff", 100.0, POSITIVE, "h/a"),
         sec.choice("hydrophobic", HYDROPHOBIC_MODELS, "none"),
         sec.boolean("particle_particle", False),
+        sec.choice("self_induced_velocity", SELF_INDUCED_VELOCITY_METHODS, "discreteGreen"),
     )
     if None in values:
         return None

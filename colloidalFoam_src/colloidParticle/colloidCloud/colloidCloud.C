@@ -104,6 +104,14 @@ Foam::colloidCloud::colloidCloud
         injectionModel::New(optionalDict(particleProperties_, "injection"))
     ),
     coupling_(mesh, optionalDict(particleProperties_, "coupling"), rho),
+    selfInduced_
+    (
+        mesh,
+        optionalDict(particleProperties_, "coupling"),
+        coupling_.twoWay(),
+        nu,
+        rho
+    ),
     accounting_(mesh, cloudName),
     deposition_(mesh, cloudName),
     stepCollisions_(0),

@@ -48,6 +48,7 @@ SourceFiles
 #include "collisionModel.H"
 #include "injectionModel.H"
 #include "momentumCoupling.H"
+#include "selfInducedVelocity.H"
 #include "particleAccounting.H"
 #include "depositionTable.H"
 #include "brownianMotion.H"
@@ -131,6 +132,10 @@ class colloidCloud
 
         //- Two-way momentum coupling (SPEC 6)
         momentumCoupling coupling_;
+
+        //- The correction of the particles' own disturbance of the fluid
+        //  velocity under two-way coupling
+        selfInducedVelocity selfInduced_;
 
         //- Particle accounting over the case's history (issue 7)
         particleAccounting accounting_;
@@ -233,6 +238,10 @@ public:
             }
             momentumCoupling& coupling() { return coupling_; }
             const momentumCoupling& coupling() const { return coupling_; }
+            const selfInducedVelocity& selfInduced() const
+            {
+                return selfInduced_;
+            }
             const particleAccounting& accounting() const { return accounting_; }
             const depositionTable& deposition() const { return deposition_; }
             const brownianMotion& brownian() const { return brownian_; }

@@ -99,6 +99,24 @@ Foam::colloidParticle::wallState Foam::colloidParticle::searchWall
 }
 
 
+Foam::vector Foam::colloidParticle::fluidVelocity
+(
+    const colloidCloud& cloud,
+    const interpolationCellPoint<vector>& UInterp
+) const
+{
+    const vector Uc = UInterp.interpolate(coordinates(), currentTetIndices());
+    const selfInducedVelocity& self = cloud.selfInduced();
+    if (!self.active())
+    {
+        return Uc;
+    }
+    // The interpolation weighs the cell value by the barycentric
+    // coordinate of the cell centre, coordinates()[0]
+    return Uc - self.velocity(selfModes_, cell(), coordinates()[0]);
+}
+
+
 Foam::scalar Foam::colloidParticle::stokesDc(const colloidCloud& cloud) const
 {
     return (24*cloud.nu()/d_)*0.75*cloud.rho()/(d_*cloud.rhop());
@@ -193,15 +211,18 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     // + f* U_f,t))
     if (cloud.coupling().twoWay())
     {
+        vector dP;
         if (isotropic && lambda.shear == 1)
         {
-            cloud.coupling().add(cell(), m*Dc*dt*(U_ - Uc));
+            dP = m*Dc*dt*(U_ - Uc);
         }
         else
         {
             const vector dragU = Dt*U_ + (Dn - Dt)*(U_ & nWall)*nWall;
-            cloud.coupling().add(cell(), m*dt*(dragU - DcUc));
+            dP = m*dt*(dragU - DcUc);
         }
+        cloud.coupling().add(cell(), dP);
+        selfImpulse_ += dP;
     }
 
     if (cloud.subStepping())
@@ -376,6 +397,13 @@ bool Foam::colloidParticle::move
     if (stepFraction() == 0)
     {
         subStep_ = 0;
+
+        // The fluid has seen the impulse of the last step (selfInducedVelocity)
+        if (cloud.selfInduced().active())
+        {
+            cloud.selfInduced().advance(selfModes_, selfImpulse_, trackTime);
+            selfImpulse_ = Zero;
+        }
         if (kickEnd_ != 0)
         {
             endKick();
@@ -456,8 +484,7 @@ bool Foam::colloidParticle::move
         // neighbour, as across an internal face: serial = parallel).  The
         // kick being spent is not relaxed until its sub-step ends.
         const scalar dt = (stepFraction() - sfrac)*trackTime;
-        const vector Uc =
-            td.UInterp().interpolate(coordinates(), currentTetIndices());
+        const vector Uc = fluidVelocity(cloud, td.UInterp());
 
         U_ -= Ub_;
         const updateResult update =

@@ -30,6 +30,7 @@ SourceFiles
 #include "contiguous.H"
 #include "mathematicalConstants.H"
 #include "wallHydrodynamicsModel.H"
+#include "selfInducedVelocity.H"
 
 namespace Foam
 {
@@ -109,8 +110,24 @@ class colloidParticle
 
         static constexpr label notProbed = -2;
 
+        //- With a self-induced velocity correction (two-way coupling): the
+        //  amplitudes of the particle's own impulse history per decay rate
+        //  (selfInducedVelocity), and the impulse it gave the fluid in this
+        //  time step, not yet seen by the fluid.  They travel with the
+        //  particle; not written (a resumed run starts a new history).
+        selfInducedVelocity::modes selfModes_;
+        vector selfImpulse_;
+
 
     // Private Member Functions
+
+        //- The fluid velocity the drag sees: interpolated, less the
+        //  particle's own disturbance when corrected (selfInducedVelocity)
+        vector fluidVelocity
+        (
+            const colloidCloud& cloud,
+            const interpolationCellPoint<vector>& UInterp
+        ) const;
 
         //- Velocity change of a wall collision, Eqs. 4.46 and 4.48
         void collideWithWall(const vector& nw, const colloidCloud& cloud);

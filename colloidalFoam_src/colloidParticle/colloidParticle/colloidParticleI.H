@@ -48,7 +48,9 @@ inline Foam::colloidParticle::colloidParticle
     wallNormal_(Zero),
     wallForce_(0),
     wallSlope_(0),
-    wallPatch_(notProbed)
+    wallPatch_(notProbed),
+    selfModes_(Zero),
+    selfImpulse_(Zero)
 {}
 
 

@@ -32,14 +32,17 @@ Foam::colloidParticle::colloidParticle
     wallNormal_(Zero),
     wallForce_(0),
     wallSlope_(0),
-    wallPatch_(notProbed)
+    wallPatch_(notProbed),
+    selfModes_(Zero),
+    selfImpulse_(Zero)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
             is  >> d_ >> U_ >> h_ >> Fc_ >> Fp_ >> Ub_ >> UbAfter_ >> kickEnd_
-                >> adsorbed_ >> adsorbedPatch_ >> subStep_;
+                >> adsorbed_ >> adsorbedPatch_ >> subStep_
+                >> selfModes_ >> selfImpulse_;
         }
         else
         {
@@ -171,7 +174,9 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const colloidParticle& p)
             << token::SPACE << p.kickEnd_
             << token::SPACE << p.adsorbed_
             << token::SPACE << p.adsorbedPatch_
-            << token::SPACE << p.subStep_;
+            << token::SPACE << p.subStep_
+            << token::SPACE << p.selfModes_
+            << token::SPACE << p.selfImpulse_;
     }
     else
     {
