@@ -102,7 +102,8 @@ Foam::colloidParticle::wallState Foam::colloidParticle::searchWall
 Foam::vector Foam::colloidParticle::fluidVelocity
 (
     const colloidCloud& cloud,
-    const interpolationCellPoint<vector>& UInterp
+    const interpolationCellPoint<vector>& UInterp,
+    const label sourceCell
 ) const
 {
     const vector Uc = UInterp.interpolate(coordinates(), currentTetIndices());
@@ -113,7 +114,7 @@ Foam::vector Foam::colloidParticle::fluidVelocity
     }
     // The interpolation weighs the cell value by the barycentric
     // coordinate of the cell centre, coordinates()[0]
-    return Uc - self.velocity(selfModes_, cell(), coordinates()[0]);
+    return Uc - self.velocity(selfModes_, sourceCell, coordinates()[0]);
 }
 
 
@@ -126,6 +127,7 @@ Foam::scalar Foam::colloidParticle::stokesDc(const colloidCloud& cloud) const
 Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
 (
     colloidCloud& cloud,
+    const label sourceCell,
     const vector& Uc,
     const vector& g,
     const scalar dt,
@@ -221,7 +223,7 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
             const vector dragU = Dt*U_ + (Dn - Dt)*(U_ & nWall)*nWall;
             dP = m*dt*(dragU - DcUc);
         }
-        cloud.coupling().add(cell(), dP);
+        cloud.coupling().add(sourceCell, dP);
         selfImpulse_ += dP;
     }
 
@@ -469,6 +471,10 @@ bool Foam::colloidParticle::move
         const bool touches =
             cloud.walls().contact(*this, radius(), displacement, lambda, nw);
 
+        // The cell the particle travels through (the source of the drag
+        // momentum of this fraction), also when it ends the fraction on an
+        // internal or a processor face (serial = parallel)
+        const label travelled = cell();
         const scalar sfrac = stepFraction();
         const scalar remaining = trackToFace(lambda*displacement, lambda*f);
         facesCrossed += onInternalFace();
@@ -484,11 +490,11 @@ bool Foam::colloidParticle::move
         // neighbour, as across an internal face: serial = parallel).  The
         // kick being spent is not relaxed until its sub-step ends.
         const scalar dt = (stepFraction() - sfrac)*trackTime;
-        const vector Uc = fluidVelocity(cloud, td.UInterp());
+        const vector Uc = fluidVelocity(cloud, td.UInterp(), travelled);
 
         U_ -= Ub_;
         const updateResult update =
-            updateVelocity(cloud, Uc, td.g(), dt, trackTime);
+            updateVelocity(cloud, travelled, Uc, td.g(), dt, trackTime);
         U_ += Ub_;
         wall = update.wall;
         maxFraction = update.maxFraction;

@@ -122,11 +122,13 @@ class colloidParticle
     // Private Member Functions
 
         //- The fluid velocity the drag sees: interpolated, less the
-        //  particle's own disturbance when corrected (selfInducedVelocity)
+        //  particle's own disturbance when corrected (selfInducedVelocity),
+        //  that of its source in cell sourceCell
         vector fluidVelocity
         (
             const colloidCloud& cloud,
-            const interpolationCellPoint<vector>& UInterp
+            const interpolationCellPoint<vector>& UInterp,
+            const label sourceCell
         ) const;
 
         //- Velocity change of a wall collision, Eqs. 4.46 and 4.48
@@ -162,10 +164,11 @@ class colloidParticle
         //  linearised in the normal direction where dF/dh < 0 (its implicit
         //  part goes to the denominator, as drag's).  Near a wall the drag
         //  is a tensor (issue 10).  With two-way coupling the drag momentum
-        //  goes to the cloud (SPEC 6).
+        //  goes to the cloud (SPEC 6), into sourceCell.
         updateResult updateVelocity
         (
             colloidCloud& cloud,
+            const label sourceCell,
             const vector& Uc,
             const vector& g,
             const scalar dt,
