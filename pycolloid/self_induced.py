@@ -5,8 +5,9 @@ interpolates.  On a mesh of cubic cells of side dx the solver's discrete operato
 mode theta (dimensionless wavenumber, theta_i in [-pi, pi]):
 
 - momentum diffusion, compact 7-point Laplacian: Lambda(theta) = sum_i 4 sin^2(theta_i / 2) / dx^2
-- pressure projection of the cell velocity (central gradient and divergence, compact Laplacian):
-  P_zz = 1 - sin^2(theta_z) / (dx^2 Lambda)
+- pressure projection of the cell velocity, permutation-averaged: a 2/3 (exact) + (1 - a) (1 - sum_i
+  sin^2(theta_i) / (3 dx^2 Lambda)) (collocated: central gradient and divergence, compact Laplacian),
+  a = PROJECTION_SHARE calibrated on settling in 10^3-40^3 cubes
 - implicit Euler in time: a mode decays by 1/(1 + nu Lambda dt) per step.
 
 An impulse J in the cell at t' gives, at a later step, the cell value
@@ -28,6 +29,8 @@ import numpy as np
 
 __all__ = ["lattice_spectrum", "mode_weights", "self_induced_history"]
 
+#: Share of the exact projection (2/3) in the collocated one (calibrated; as colloidalFoam)
+PROJECTION_SHARE = 0.7
 #: Below this dimensionless Lambda dx^2 the spectrum is the continuum one (k^2 = Lambda, P = 2/3 averaged)
 CONTINUUM_BELOW = 0.25
 
@@ -35,14 +38,15 @@ CONTINUUM_BELOW = 0.25
 def lattice_spectrum(n: int = 96) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(Lambda dx^2, own-cell weight, corner weight) of an n^3 midpoint sample of the Brillouin zone.
 
-    The isotropic average of P_zz, 1 - sum_i sin^2(theta_i) / (3 Lambda), replaces P_zz (the stencils
-    are symmetric under axis permutations, so the drag direction does not matter).  Sample points
+    The permutation average of the projection replaces P_zz (the stencils are symmetric under axis
+    permutations, so the drag direction does not matter).  Sample points
     below CONTINUUM_BELOW are dropped: that part is added in closed form (lattice_cumulative).
     """
     th = (np.arange(n) + 0.5) / n * 2 * math.pi - math.pi
     tx, ty, tz = np.meshgrid(th, th, th, indexing="ij")
     lam = 4 * (np.sin(tx / 2) ** 2 + np.sin(ty / 2) ** 2 + np.sin(tz / 2) ** 2)
-    proj = 1 - (np.sin(tx) ** 2 + np.sin(ty) ** 2 + np.sin(tz) ** 2) / (3 * lam)
+    collocated = 1 - (np.sin(tx) ** 2 + np.sin(ty) ** 2 + np.sin(tz) ** 2) / (3 * lam)
+    proj = PROJECTION_SHARE * 2.0 / 3.0 + (1 - PROJECTION_SHARE) * collocated
     corner = proj * np.cos((tx + ty + tz) / 2) * np.cos(tx / 2) * np.cos(ty / 2) * np.cos(tz / 2)
     keep = lam >= CONTINUUM_BELOW
     w = 1.0 / n**3

@@ -10,16 +10,27 @@ extrapolated value phi_ext, approximate relative error e_a, extrapolated
 relative error e_ext and the fine-grid convergence index GCI_fine with
 Fs = 1.25.
 
-Two couplings are run:
+Three couplings are run:
 
 - one-way (the thesis's drag test, Table 6.3): the fluid stays at rest, the
   particle sees U_f = 0 on every mesh, so the three meshes give the same
   velocity and GCI_fine = 0.  This is the acceptance test of Eq. 6.4.
-- two-way (the shipped scenes ``cases/drag_d*um_m*``): the particle's drag
-  is returned to its cell (SPEC 6) and the fluid it sets moving is
-  interpolated back to it.  That self-induced velocity is of order
-  d/dx (cell size dx), so it grows as the mesh is refined: reported, with
-  its grid study, as a known limitation of point-particle two-way coupling.
+- two-way with the self-induced velocity removed (``selfInducedVelocity
+  discreteGreen``, the default): the particle's drag is returned to its cell
+  (SPEC 6) and the disturbance its own impulse history makes at its position
+  (the discrete Green's function of the solver's operators, sampled with its
+  interpolation weights; docs/particleProperties.md) is subtracted from the
+  fluid velocity the drag sees.  Required: within 1 % of Eq. 6.4 for every
+  d/dx <= 0.4 on the uniform meshes, within 2 % on the graded one.
+- two-way uncorrected (``selfInducedVelocity none``): the particle is carried
+  by its own disturbance, an error of order d/dx that grows with
+  refinement; reported beside.
+
+Two more geometries, both two-way, with and without the correction: the
+20^3 cube graded by an expansion ratio of 4 along each axis (the particle's
+cell is then neither cubic nor of the mean size), and a 10 um particle
+settling parallel to a wall, 75 um from it, in a closed square channel
+(Brenner's hindered drag on), against u_t / lambda_par(h/a).
 """
 
 from __future__ import annotations
@@ -56,6 +67,19 @@ DIAMETERS = {"0p1um": 0.1e-6, "1um": 1e-6, "10um": 10e-6}
 MESHES = (10, 20, 40)  # cells per side: coarse, medium, fine
 BOX = 1e-3  # m
 RTOL = 1e-3  # acceptance: 0.1 % on the finest mesh
+TWO_WAY_RTOL = 0.01  # two-way with the correction, uniform meshes, d/dx <= 0.4
+GRADED_RTOL = 0.02  # ... on the graded mesh
+MAX_D_OVER_DX = 0.4
+GRADED_CELLS, GRADING = 20, (4.0, 4.0, 4.0)
+#: Couplings run on every mesh: (label, scene overrides)
+COUPLINGS = {
+    "oneWay": {"physics.coupling": "oneWay"},
+    "twoWay": {"physics.coupling": "twoWay", "physics.self_induced_velocity": "discreteGreen"},
+    "twoWayUncorrected": {"physics.coupling": "twoWay", "physics.self_induced_velocity": "none"},
+}
+#: The particle beside a wall: a closed square channel 0.5 mm across on 10^3 cells, the particle's centre
+#: WALL_GAP from the wall x = 0, settling along it (-z)
+WALL_D, WALL_GAP, WALL_BOX, WALL_CELLS = 10e-6, 75e-6, 5e-4, 10
 FS = 1.25  # Celik's factor of safety for three grids
 
 
@@ -153,30 +177,69 @@ def richardson(phi1: float, phi2: float, phi3: float, h1: float, h2: float, h3: 
 
 
 def _variant_settings(full: bool) -> dict[str, dict[str, object]]:
-    """Per coupling: meshes and simulated time."""
-    return {
-        # Fluid at rest (solveFluid auto skips the fluid): cheap on every mesh
-        "oneWay": {"meshes": MESHES, "end_time": 0.01 if full else 2e-3, "write_interval": 100 if full else 20},
-        # The fluid solve on 40^3 costs ~0.5 s per step: the quick variant runs 20 steps
-        "twoWay": {"meshes": MESHES, "end_time": 0.01 if full else 2e-4, "write_interval": 100 if full else 20},
-    }
+    """Per coupling: simulated time and write interval."""
+    # Fluid at rest (solveFluid auto skips the fluid): cheap on every mesh.  Two-way: the fluid solve on
+    # 40^3 costs ~0.5 s per step; the quick variant runs 20 steps, the full one 1000 (the particle's own
+    # disturbance has then spread over several cells of every mesh)
+    one = {"end_time": 0.01 if full else 2e-3, "write_interval": 100 if full else 20}
+    two = {"end_time": 0.01 if full else 2e-4, "write_interval": 100 if full else 20}
+    return {"oneWay": one, "twoWay": two, "twoWayUncorrected": two}
+
+
+def _overrides(coupling: str, settings: dict[str, dict[str, object]]) -> dict[str, object]:
+    return {**COUPLINGS[coupling], "run.end_time": settings[coupling]["end_time"],
+            "run.write_interval": settings[coupling]["write_interval"]}
+
+
+def _wall_scene(coupling: str, settings: dict[str, dict[str, object]]) -> dict[str, object]:
+    """A particle settling along -z beside the wall x = 0 of a closed square channel of fluid at rest.
+
+    The channel's ends are walls too: an open periodic channel would let the particle's weight drive a mean
+    flow through it (no return flow), which is not the drag being tested.
+    """
+    centre = [WALL_GAP, WALL_BOX / 2 + 6.25e-6, WALL_BOX / 2 + 6.25e-6]
+    return scene_data("drag_d10um_m10", {
+        **_overrides(coupling, settings),
+        "description": f"drag beside a wall: d = {WALL_D:g} m, centre {WALL_GAP:g} m from the wall x = 0",
+        "geometry.lengths": [WALL_BOX] * 3,
+        "mesh.cells": [WALL_CELLS] * 3,
+        "particles.list": [{"position": centre, "diameter": WALL_D, "velocity": [0.0, 0.0, 0.0]}],
+        "physics.wall_hydrodynamics": "Brenner",
+    })
 
 
 def jobs(out_dir: Path, full: bool) -> list[CaseJob]:
     out = []
-    for coupling, settings in _variant_settings(full).items():
+    settings = _variant_settings(full)
+    root = case_root(out_dir, NAME, full)
+    for coupling in COUPLINGS:
         for label in DIAMETERS:
-            for n in settings["meshes"]:  # type: ignore[attr-defined]
+            for n in MESHES:
                 case = f"drag_d{label}_m{n}"
-                out.append(CaseJob(
-                    f"{coupling}/{case}",
-                    scene_data(case, {"physics.coupling": coupling, "run.end_time": settings["end_time"],
-                                      "run.write_interval": settings["write_interval"]}),
-                    case_root(out_dir, NAME, full) / coupling / case,
-                ))
+                out.append(CaseJob(f"{coupling}/{case}", scene_data(case, _overrides(coupling, settings)),
+                                   root / coupling / case))
+            if coupling == "oneWay":
+                continue
+            case = f"drag_d{label}_m{GRADED_CELLS}"
+            out.append(CaseJob(f"{coupling}/graded_d{label}",
+                               scene_data(case, {**_overrides(coupling, settings), "mesh.grading": list(GRADING)}),
+                               root / coupling / f"graded_d{label}"))
+        if coupling != "oneWay":
+            out.append(CaseJob(f"{coupling}/wall", _wall_scene(coupling, settings), root / coupling / "wall"))
     # The longest first, so that the two cores stay busy to the end
-    out.sort(key=lambda j: (j.scene["physics"]["coupling"] == "twoWay") * j.scene["mesh"]["cells"][0], reverse=True)
+    out.sort(key=lambda j: (j.scene["physics"]["coupling"] == "twoWay") * math.prod(j.scene["mesh"]["cells"]),
+             reverse=True)
     return out
+
+
+def _terminal(runs: dict, by_name: dict, name: str, result: ExperimentResult) -> tuple[float, np.ndarray] | None:
+    """|u_z| and the velocity of the last write of a run, or None (and a failed check) if it did not finish."""
+    r = runs[name]
+    if not r.ok:
+        result.check(f"{name}: run", False, r.error, "the run finishes")
+        return None
+    u = load_case(by_name[name].case_dir)[-1].U[0]
+    return abs(float(u[2])), u
 
 
 def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say: Say = _quiet,
@@ -188,8 +251,9 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     todo = jobs(out_dir, full)
     runs = run_cases(todo, workers, say, resume)
     by_name = {j.name: j for j in todo}
-    velocity_rows, gci_rows, curves = [], [], {}
-    for coupling in settings:
+    velocity_rows, gci_rows, compare_rows, curves = [], [], [], {}
+    errors: dict[tuple[str, str, str], float] = {}
+    for coupling in COUPLINGS:
         for label, d in DIAMETERS.items():
             first = by_name[f"{coupling}/drag_d{label}_m{MESHES[0]}"].scene
             rho_p, rho, nu = first["particles"]["rho_p"], first["fluid"]["rho"], first["fluid"]["nu"]
@@ -198,42 +262,68 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
             phis, walls = {}, {}
             for n in MESHES:
                 name = f"{coupling}/drag_d{label}_m{n}"
-                r = runs[name]
-                if not r.ok:
-                    result.check(f"{name}: run", False, r.error, "the run finishes")
+                found = _terminal(runs, by_name, name, result)
+                if found is None:
                     continue
-                last = load_case(by_name[name].case_dir)[-1]
-                u = last.U[0]
-                phis[n] = abs(float(u[2]))
-                walls[n] = r.wall_time
-                velocity_rows.append([coupling, fmt(d * 1e6, 3), f"{n}³", fmt(u_t, 7), fmt(phis[n], 7),
-                                      fmt(phis[n] / u_t - 1, 3), fmt(float(np.hypot(u[0], u[1])), 2),
-                                      fmt(r.wall_time, 3)])
+                phis[n], u = found
+                walls[n] = runs[name].wall_time
+                errors[(coupling, label, f"{n}³")] = phis[n] / u_t - 1
+                velocity_rows.append([coupling, fmt(d * 1e6, 3), f"{n}³", fmt(d * n / BOX, 3), fmt(u_t, 7),
+                                      fmt(phis[n], 7), fmt(phis[n] / u_t - 1, 3),
+                                      fmt(float(np.hypot(u[0], u[1])), 2), fmt(walls[n], 3)])
+                if coupling == "twoWay" and d * n / BOX <= MAX_D_OVER_DX * (1 + 1e-12):
+                    err = phis[n] / u_t - 1
+                    result.check(f"twoWay corrected, d = {d * 1e6:g} µm, {n}³ (d/dx = {d * n / BOX:.3g}): "
+                                 "terminal velocity vs Eq. 6.4", abs(err) <= TWO_WAY_RTOL, err,
+                                 f"|u/u_Stokes - 1| <= {TWO_WAY_RTOL:g}")
             key = f"{coupling}_d{label}"
             result.data[key] = {"d": d, "stokes": u_t, "velocity": {str(n): v for n, v in phis.items()},
                                 "wall_time": {str(n): v for n, v in walls.items()}, "coupling": coupling}
             curves[(coupling, d)] = (u_t, phis)
+            if coupling != "oneWay":
+                graded = f"{coupling}/graded_d{label}"
+                found = _terminal(runs, by_name, graded, result)
+                if found is not None:
+                    err = found[0] / u_t - 1
+                    errors[(coupling, label, "graded")] = err
+                    result.data[key]["graded"] = found[0]
+                    if coupling == "twoWay":
+                        result.check(f"twoWay corrected, d = {d * 1e6:g} µm, graded {GRADED_CELLS}³ "
+                                     f"(expansion {GRADING[0]:g}): terminal velocity vs Eq. 6.4",
+                                     abs(err) <= GRADED_RTOL, err, f"|u/u_Stokes - 1| <= {GRADED_RTOL:g}")
             if len(phis) < len(MESHES):
                 continue
-            fine = phis[MESHES[-1]]
-            err = fine / u_t - 1
-            required = coupling == "oneWay"
-            detail = "" if required else (
-                "With two-way coupling the particle's own drag, returned to its "
-                "cell, sets the fluid there moving and is interpolated back to it; this self-induced velocity "
-                "scales with d/dx and grows as the mesh is refined (point-particle coupling without a "
-                "self-induced-velocity correction).")
-            result.check(f"{coupling}, d = {d * 1e6:g} µm: terminal velocity on {MESHES[-1]}³ vs Eq. 6.4",
-                         abs(err) <= RTOL, err, f"|u/u_Stokes - 1| <= {RTOL:g}", detail, required=required)
+            if coupling == "oneWay":
+                err = phis[MESHES[-1]] / u_t - 1
+                result.check(f"oneWay, d = {d * 1e6:g} µm: terminal velocity on {MESHES[-1]}³ vs Eq. 6.4",
+                             abs(err) <= RTOL, err, f"|u/u_Stokes - 1| <= {RTOL:g}")
             h = [BOX / n for n in reversed(MESHES)]  # fine first
             gc = richardson(phis[MESHES[2]], phis[MESHES[1]], phis[MESHES[0]], h[0], h[1], h[2])
             result.data[key]["richardson"] = gc.to_dict()
             gci_rows.append([coupling, fmt(d * 1e6, 3), fmt(gc.phi1, 7), fmt(gc.phi2, 7), fmt(gc.phi3, 7),
                              gc.convergence, fmt(gc.p, 4), fmt(gc.phi_ext, 7), fmt(gc.e_a, 3), fmt(gc.e_ext, 3),
                              fmt(gc.gci_fine, 3), gc.note])
+    _wall_results(runs, by_name, result, errors)
+    for label, d in DIAMETERS.items():
+        for mesh in [f"{n}³" for n in MESHES] + ["graded"]:
+            if (("twoWay", label, mesh) in errors) or (("twoWayUncorrected", label, mesh) in errors):
+                compare_rows.append([fmt(d * 1e6, 3), mesh, fmt(errors.get(("twoWay", label, mesh)), 3),
+                                     fmt(errors.get(("twoWayUncorrected", label, mesh)), 3)])
+    if ("twoWay", "wall", "wall") in errors or ("twoWayUncorrected", "wall", "wall") in errors:
+        compare_rows.append([fmt(WALL_D * 1e6, 3), "beside a wall (vs u_t/λ∥)",
+                             fmt(errors.get(("twoWay", "wall", "wall")), 3),
+                             fmt(errors.get(("twoWayUncorrected", "wall", "wall")), 3)])
+    result.tables.append(Table(
+        "Two-way coupling: relative error of the terminal velocity with and without the self-induced-velocity "
+        "correction",
+        ["d [µm]", "mesh", "corrected (discreteGreen)", "uncorrected (none)"],
+        compare_rows,
+        f"Simulated time {settings['twoWay']['end_time']:g} s at dt = 1e-5 s; graded: {GRADED_CELLS}³, "
+        f"expansion ratio {GRADING[0]:g} along each axis.",
+    ))
     result.tables.append(Table(
         "Terminal velocity (m/s) on each mesh against Eq. 6.4",
-        ["coupling", "d [µm]", "mesh", "Eq. 6.4", "simulated |u_z|", "relative error", "|u_xy| [m/s]",
+        ["coupling", "d [µm]", "mesh", "d/dx", "Eq. 6.4", "simulated |u_z|", "relative error", "|u_xy| [m/s]",
          "wall time [s]"],
         velocity_rows,
         f"Simulated time {settings['oneWay']['end_time']:g} s (one-way) and {settings['twoWay']['end_time']:g} s "
@@ -247,20 +337,50 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         gci_rows,
     ))
     result.notes.append(
-        "One-way coupling is the acceptance test: the fluid stays at rest and the particle sees U_f = 0 on every "
+        "One-way coupling: the fluid stays at rest and the particle sees U_f = 0 on every "
         "mesh, so the mesh cannot matter (GCI_fine = 0), and nothing of the 1 mm cube's walls reaches the particle "
         "at its centre (no hydrodynamic wall correction acts here; Lorentz's first-order one, (9/8) a/l with "
         "l = 500 µm, would be 0.011 %, 0.11 % and 1.1 % for d = 0.1, 1 and 10 µm)."
     )
     result.notes.append(
-        "Two-way coupling (the shipped scenes) is reported as found: the particle's own disturbance of the cell "
-        "it sits in is interpolated back to it, an error of order d/dx that grows with refinement."
+        "Two-way coupling: uncorrected, the particle's own disturbance of the cell it sits in is interpolated back "
+        "to it, an error of order d/dx that grows with refinement and depends on where in its cell the particle "
+        "is (the drag scenes start it 6.25 µm from the cube's centre, a vertex of the 10³, 20³ and 40³ meshes). "
+        "The correction removes that disturbance; what remains is the part of the disturbance the closed cube "
+        "itself confines, which grows as it reaches the walls (about 0.3 s for the whole cube)."
     )
     if curves:
         result.figures.append(Figure(_plot(curves, out_dir / "figures" / "drag.png"),
                                      "Relative error of the terminal velocity against the cells per side of the cube."))
     result.wall_time = time.perf_counter() - started
     return result
+
+
+def _wall_results(runs: dict, by_name: dict, result: ExperimentResult,
+                  errors: dict[tuple[str, str, str], float]) -> None:
+    """The particle beside a wall: u_t / lambda_par(h/a) with Brenner's hindered drag on (reported)."""
+    for coupling in ("twoWay", "twoWayUncorrected"):
+        name = f"{coupling}/wall"
+        if name not in by_name:
+            continue
+        found = _terminal(runs, by_name, name, result)
+        if found is None:
+            continue
+        scene = by_name[name].scene
+        rho_p, rho, nu = scene["particles"]["rho_p"], scene["fluid"]["rho"], scene["fluid"]["nu"]
+        a = WALL_D / 2
+        lam = float(physics.wall_drag_parallel((WALL_GAP - a) / a))
+        expected = physics.stokes_terminal_velocity(WALL_D, rho_p, rho, nu, 9.81) / lam
+        err = found[0] / expected - 1
+        errors[(coupling, "wall", "wall")] = err
+        result.data[f"{coupling}_wall"] = {"d": WALL_D, "centre_to_wall": WALL_GAP, "lambda_par": lam,
+                                           "expected": expected, "velocity": found[0]}
+        if coupling == "twoWay":
+            result.check(f"twoWay corrected, d = {WALL_D * 1e6:g} µm, centre {WALL_GAP * 1e6:g} µm from a wall: "
+                         "terminal velocity vs u_t/λ∥(h/a)", abs(err) <= GRADED_RTOL, err,
+                         f"|u λ∥/u_Stokes - 1| <= {GRADED_RTOL:g}",
+                         "The wall's image of the particle's own source is removed with it (the hindrance is in "
+                         "λ∥); reported, not required.", required=False)
 
 
 def _plot(curves: dict[tuple[str, float], tuple[float, dict[int, float]]], path: Path) -> str:
@@ -273,9 +393,11 @@ def _plot(curves: dict[tuple[str, float], tuple[float, dict[int, float]]], path:
             continue
         n = sorted(phis)
         err = [max(abs(phis[k] / u_t - 1), floor) for k in n]
-        ax.plot(n, err, marker="o" if coupling == "oneWay" else "s", ls="-" if coupling == "oneWay" else "--",
+        ax.plot(n, err, marker={"oneWay": "o", "twoWay": "s"}.get(coupling, "^"),
+                ls={"oneWay": "-", "twoWay": "--"}.get(coupling, ":"),
                 label=f"{coupling}, d = {d * 1e6:g} µm")
-    ax.axhline(RTOL, color="k", lw=0.8, ls=":", label="0.1 % tolerance")
+    ax.axhline(RTOL, color="k", lw=0.8, ls=":", label="0.1 % tolerance (one-way)")
+    ax.axhline(TWO_WAY_RTOL, color="grey", lw=0.8, ls=":", label="1 % tolerance (two-way corrected)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.xaxis.set_minor_locator(NullLocator())

@@ -114,7 +114,19 @@ Foam::vector Foam::colloidParticle::fluidVelocity
     }
     // The interpolation weighs the cell value by the barycentric
     // coordinate of the cell centre, coordinates()[0]
-    return Uc - self.velocity(selfModes_, sourceCell, coordinates()[0]);
+    vector Us = self.velocity(selfModes_, sourceCell, coordinates()[0]);
+
+    // Where the wall hindrance lambda_perp, lambda_par multiplies the drag
+    // (it holds the whole wall effect) the resolved image of the particle's
+    // own source in the nearest wall is part of its disturbance too, so it
+    // is removed with it (not counted twice); without wall hydrodynamics
+    // the resolved image stays, the leading-order (Faxen) wall effect.
+    // The wall of the last probe, at this position up to a sub-step.
+    if (wallPatch_ >= 0 && cloud.hydrodynamics().active())
+    {
+        Us += self.wallImage(selfModes_, h_ + radius(), wallNormal_);
+    }
+    return Uc - Us;
 }
 
 

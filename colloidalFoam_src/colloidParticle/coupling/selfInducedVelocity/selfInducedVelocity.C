@@ -6,7 +6,7 @@
 namespace
 {
     //- Calibrated share of the exact projection (2/3) in the collocated one
-    constexpr Foam::scalar projectionShare = 0.8;
+    constexpr Foam::scalar projectionShare = 0.7;
 
     //- Below this Lambda dx^2 the spectrum is the continuum one
     constexpr Foam::scalar continuumBelow = 0.25;
@@ -266,4 +266,35 @@ Foam::vector Foam::selfInducedVelocity::velocity
         u += W*M[j];
     }
     return u/(rho_*mesh_.V()[celli]);
+}
+
+
+Foam::vector Foam::selfInducedVelocity::wallImage
+(
+    const modes& M,
+    const scalar l,
+    const vector& n
+) const
+{
+    // The continuum spectrum (2/3)(2 pi)^-3 4 pi k^2 dk, k^2 = Lambda, seen
+    // at distance r: the isotropic weight of bin j is its integral with
+    // sinc(k r), (2/3)(2 pi)^-3 4 pi [g(k r)]_lo^hi / r^3,
+    // g(x) = sin x - x cos x (-> x^3/3 at r = 0: the bin's own weight)
+    using constant::mathematical::pi;
+    const scalar c = (2.0/3.0)*4*pi/pow3(2*pi);
+    const scalar half = std::exp(0.25*logStep_);
+    const scalar r = 2*l;
+    auto g = [](const scalar x)
+    {
+        return x < 1e-3 ? pow3(x)/3 : std::sin(x) - x*std::cos(x);
+    };
+    vector phi = Zero;
+    forAll(M, j)
+    {
+        const scalar k = Foam::sqrt(rates_[j]/nu_);
+        phi += c*(g(k*half*r) - g(k/half*r))/pow3(r)*M[j];
+    }
+    phi /= rho_;
+    const vector phiN = (phi & n)*n;
+    return -(9.0/4.0)*phiN - (9.0/8.0)*(phi - phiN);
 }

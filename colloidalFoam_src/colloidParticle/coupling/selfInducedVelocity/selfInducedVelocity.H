@@ -24,8 +24,8 @@ Description
         P(theta)      = a 2/3 + (1 - a)(1 - sum_i sin^2 theta_i/(3 dx^2
                         Lambda))                                (pressure
                         projection of the cell velocity, permutation-
-                        averaged: 2/3 exact, 1 - ... collocated; a = 0.8
-                        calibrated on a 20^3 box)
+                        averaged: 2/3 exact, 1 - ... collocated; a = 0.7
+                        calibrated on settling in 10^3-40^3 cubes)
         implicit Euler: a mode decays by 1/(1 + nu Lambda dt) per step
 
     An impulse J (momentum the fluid gained) in the cell, tau before, gives
@@ -60,9 +60,12 @@ Description
 
     Conservative: the drag uses U_f - u_s and returns exactly the momentum
     it takes from the particle.  Walls: the wall hindrance lambda_perp,
-    lambda_par multiplies the undisturbed velocity, the image of the
-    particle's own source is part of u_s only in so far as the mesh
-    resolves it (see docs/particleProperties.md).
+    lambda_par multiplies the undisturbed velocity, so with wall
+    hydrodynamics on the image of the particle's own source in the nearest
+    wall (wallImage: the point-force image, -(9/4) normal and -(9/8)
+    tangential times the history seen at the image's distance 2l) is
+    removed with it; without, the resolved image stays as the leading-order
+    (Faxen) wall effect.
 
 SourceFiles
     selfInducedVelocity.C
@@ -163,6 +166,19 @@ public:
             const modes& M,
             const label celli,
             const scalar wc
+        ) const;
+
+        //- The velocity [m/s] the image of a particle's own source in a
+        //  plane no-slip wall at distance l from its centre (unit normal n
+        //  into the fluid) adds to it: the point-force image (Lorentz,
+        //  Faxen) -(9/4) Phi_n n - (9/8) Phi_t, Phi the continuum part of
+        //  the history seen at the image's distance 2 l,
+        //  Phi(r) = sum_j W_j sinc(sqrt(Lambda_j) r) M_j/rho
+        vector wallImage
+        (
+            const modes& M,
+            const scalar l,
+            const vector& n
         ) const;
 
         //- Cell length dx of the estimate [m]
