@@ -147,3 +147,41 @@ def test_solver_refuses_an_unknown_method(solver: Path, tmp_path: Path) -> None:
     path.write_text(path.read_text().replace("selfInducedVelocity discreteGreen;", "selfInducedVelocity stokeslet;"))
     with pytest.raises(PycolloidError, match=r"selfInducedVelocity stokeslet.*valid are"):
         run_case(case, progress=False)
+
+
+def test_graded_mesh_within_two_percent(solver: Path, tmp_path: Path) -> None:
+    """10^3 cells graded by an expansion ratio of 4 along each axis: the particle's cell is a stretched box."""
+    d = 10e-6
+    scene = settling_box(d, [L / 2 + 6.25e-6] * 3, "discreteGreen")
+    scene["mesh"]["grading"] = [4.0, 4.0, 4.0]
+    errors = {}
+    for method in ("discreteGreen", "none"):
+        scene["physics"]["self_induced_velocity"] = method
+        res = run(scene, tmp_path / method)
+        errors[method] = -float(res[-1].U[0][2]) / stokes(d) - 1
+    print(f"graded: corrected {errors['discreteGreen']:+.4f}, uncorrected {errors['none']:+.4f}")
+    assert abs(errors["discreteGreen"]) < 0.02
+    assert errors["none"] > 0.02
+
+
+def test_beside_a_wall_the_hindrance_is_not_counted_twice(solver: Path, tmp_path: Path) -> None:
+    """A 10 um sphere 75 um from a wall, Brenner's hindered drag on: u_t / lambda_par(h/a) within 2 %.
+
+    The image of its own source in the wall is removed with the free-space disturbance: kept, the
+    resolved image would slow the particle a second time (it is the Faxen term lambda_par holds,
+    -(9/16) a/l = -3.8 % here once developed).  Uncorrected, the particle is 2.4 % fast.
+    """
+    from pycolloid import physics
+
+    d, gap = 10e-6, 75e-6
+    scene = settling_box(d, [gap, L / 2 + 6.25e-6, L / 2 + 6.25e-6], "discreteGreen", steps=500)
+    scene["physics"]["wall_hydrodynamics"] = "Brenner"
+    expected = stokes(d) / float(physics.wall_drag_parallel((gap - d / 2) / (d / 2)))
+    errors = {}
+    for method in ("discreteGreen", "none"):
+        scene["physics"]["self_induced_velocity"] = method
+        res = run(scene, tmp_path / method)
+        errors[method] = -float(res[-1].U[0][2]) / expected - 1
+    print(f"beside a wall: corrected {errors['discreteGreen']:+.4f}, uncorrected {errors['none']:+.4f}")
+    assert abs(errors["discreteGreen"]) < 0.02
+    assert errors["none"] > 0.015
