@@ -185,3 +185,23 @@ def test_beside_a_wall_the_hindrance_is_not_counted_twice(solver: Path, tmp_path
     print(f"beside a wall: corrected {errors['discreteGreen']:+.4f}, uncorrected {errors['none']:+.4f}")
     assert abs(errors["discreteGreen"]) < 0.02
     assert errors["none"] > 0.015
+
+
+def test_many_particles_in_a_cell_each_removes_only_its_own_disturbance(solver: Path, tmp_path: Path) -> None:
+    """Four spheres in one cell (12 um apart around its centre): each sees the other three's disturbance.
+
+    The fluid responds linearly at these Reynolds numbers and the estimate is a property of the cell (its
+    value and its corners'), so the three others carry each particle by three times what one particle's own
+    disturbance carries it uncorrected at the same place: u = u_t (1 + 3 e_1).
+    """
+    d, dx = 10e-6, L / 10
+    c = L / 2 + 0.5 * dx
+    corners = [[c + sx * 6e-6, c + sy * 6e-6, c] for sx in (-1, 1) for sy in (-1, 1)]
+    single = run(settling_box(d, corners[0], "none"), tmp_path / "single")
+    e1 = -float(single[-1].U[0][2]) / stokes(d) - 1
+    scene = settling_box(d, corners[0], "discreteGreen")
+    scene["particles"]["list"] = [{"position": x, "diameter": d, "velocity": [0, 0, 0]} for x in corners]
+    four = run(scene, tmp_path / "four")
+    e4 = -four[-1].U[:, 2] / stokes(d) - 1
+    print(f"single uncorrected {e1:+.4f}; four corrected {e4}, expected {3 * e1:+.4f}")
+    assert np.allclose(e4, 3 * e1, rtol=0.05)

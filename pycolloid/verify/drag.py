@@ -179,10 +179,12 @@ def richardson(phi1: float, phi2: float, phi3: float, h1: float, h2: float, h3: 
 def _variant_settings(full: bool) -> dict[str, dict[str, object]]:
     """Per coupling: simulated time and write interval."""
     # Fluid at rest (solveFluid auto skips the fluid): cheap on every mesh.  Two-way: the fluid solve on
-    # 40^3 costs ~0.5 s per step; the quick variant runs 20 steps, the full one 1000 (the particle's own
-    # disturbance has then spread over several cells of every mesh)
+    # 40^3 costs ~0.3 s per step; the quick variant runs 150 steps (the corrected error on 40^3 at
+    # d/dx = 0.4 is +1.7 % at 50 steps, +0.9 % at 150: the estimate lags the solver's response in the
+    # first steps), the full one 1000 (the particle's own disturbance has then spread over several cells
+    # of every mesh)
     one = {"end_time": 0.01 if full else 2e-3, "write_interval": 100 if full else 20}
-    two = {"end_time": 0.01 if full else 2e-4, "write_interval": 100 if full else 20}
+    two = {"end_time": 0.01 if full else 1.5e-3, "write_interval": 100 if full else 50}
     return {"oneWay": one, "twoWay": two, "twoWayUncorrected": two}
 
 
@@ -228,7 +230,7 @@ def jobs(out_dir: Path, full: bool) -> list[CaseJob]:
             out.append(CaseJob(f"{coupling}/wall", _wall_scene(coupling, settings), root / coupling / "wall"))
     # The longest first, so that the two cores stay busy to the end
     out.sort(key=lambda j: (j.scene["physics"]["coupling"] == "twoWay") * math.prod(j.scene["mesh"]["cells"]),
-             reverse=True)
+             reverse=True)  # (both two-way variants: the uncorrected one reads coupling = "twoWay" too)
     return out
 
 

@@ -595,6 +595,11 @@ void Foam::colloidParticle::transformProperties(const tensor& T)
     particle::transformProperties(T);
     U_ = transform(T, U_);
     Fc_ = transform(T, Fc_);
+    for (vector& M : selfModes_)
+    {
+        M = transform(T, M);
+    }
+    selfImpulse_ = transform(T, selfImpulse_);
 }
 
 
