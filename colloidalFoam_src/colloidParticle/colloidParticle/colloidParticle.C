@@ -99,6 +99,37 @@ Foam::colloidParticle::wallState Foam::colloidParticle::searchWall
 }
 
 
+Foam::vector Foam::colloidParticle::fluidVelocity
+(
+    const colloidCloud& cloud,
+    const interpolationCellPoint<vector>& UInterp,
+    const label sourceCell
+) const
+{
+    const vector Uc = UInterp.interpolate(coordinates(), currentTetIndices());
+    const selfInducedVelocity& self = cloud.selfInduced();
+    if (!self.active())
+    {
+        return Uc;
+    }
+    // The interpolation weighs the cell value by the barycentric
+    // coordinate of the cell centre, coordinates()[0]
+    vector Us = self.velocity(selfModes_, sourceCell, coordinates()[0]);
+
+    // Where the wall hindrance lambda_perp, lambda_par multiplies the drag
+    // (it holds the whole wall effect) the resolved image of the particle's
+    // own source in the nearest wall is part of its disturbance too, so it
+    // is removed with it (not counted twice); without wall hydrodynamics
+    // the resolved image stays, the leading-order (Faxen) wall effect.
+    // The wall of the last probe, at this position up to a sub-step.
+    if (wallPatch_ >= 0 && cloud.hydrodynamics().active())
+    {
+        Us += self.wallImage(selfModes_, h_ + radius(), wallNormal_);
+    }
+    return Uc - Us;
+}
+
+
 Foam::scalar Foam::colloidParticle::stokesDc(const colloidCloud& cloud) const
 {
     return (24*cloud.nu()/d_)*0.75*cloud.rho()/(d_*cloud.rhop());
@@ -108,6 +139,7 @@ Foam::scalar Foam::colloidParticle::stokesDc(const colloidCloud& cloud) const
 Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
 (
     colloidCloud& cloud,
+    const label sourceCell,
     const vector& Uc,
     const vector& g,
     const scalar dt,
@@ -193,15 +225,18 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     // + f* U_f,t))
     if (cloud.coupling().twoWay())
     {
+        vector dP;
         if (isotropic && lambda.shear == 1)
         {
-            cloud.coupling().add(cell(), m*Dc*dt*(U_ - Uc));
+            dP = m*Dc*dt*(U_ - Uc);
         }
         else
         {
             const vector dragU = Dt*U_ + (Dn - Dt)*(U_ & nWall)*nWall;
-            cloud.coupling().add(cell(), m*dt*(dragU - DcUc));
+            dP = m*dt*(dragU - DcUc);
         }
+        cloud.coupling().add(sourceCell, dP);
+        selfImpulse_ += dP;
     }
 
     if (cloud.subStepping())
@@ -376,6 +411,13 @@ bool Foam::colloidParticle::move
     if (stepFraction() == 0)
     {
         subStep_ = 0;
+
+        // The fluid has seen the impulse of the last step (selfInducedVelocity)
+        if (cloud.selfInduced().active())
+        {
+            cloud.selfInduced().advance(selfModes_, selfImpulse_, trackTime);
+            selfImpulse_ = Zero;
+        }
         if (kickEnd_ != 0)
         {
             endKick();
@@ -441,6 +483,10 @@ bool Foam::colloidParticle::move
         const bool touches =
             cloud.walls().contact(*this, radius(), displacement, lambda, nw);
 
+        // The cell the particle travels through (the source of the drag
+        // momentum of this fraction), also when it ends the fraction on an
+        // internal or a processor face (serial = parallel)
+        const label travelled = cell();
         const scalar sfrac = stepFraction();
         const scalar remaining = trackToFace(lambda*displacement, lambda*f);
         facesCrossed += onInternalFace();
@@ -456,12 +502,11 @@ bool Foam::colloidParticle::move
         // neighbour, as across an internal face: serial = parallel).  The
         // kick being spent is not relaxed until its sub-step ends.
         const scalar dt = (stepFraction() - sfrac)*trackTime;
-        const vector Uc =
-            td.UInterp().interpolate(coordinates(), currentTetIndices());
+        const vector Uc = fluidVelocity(cloud, td.UInterp(), travelled);
 
         U_ -= Ub_;
         const updateResult update =
-            updateVelocity(cloud, Uc, td.g(), dt, trackTime);
+            updateVelocity(cloud, travelled, Uc, td.g(), dt, trackTime);
         U_ += Ub_;
         wall = update.wall;
         maxFraction = update.maxFraction;
@@ -550,6 +595,11 @@ void Foam::colloidParticle::transformProperties(const tensor& T)
     particle::transformProperties(T);
     U_ = transform(T, U_);
     Fc_ = transform(T, Fc_);
+    for (vector& M : selfModes_)
+    {
+        M = transform(T, M);
+    }
+    selfImpulse_ = transform(T, selfImpulse_);
 }
 
 

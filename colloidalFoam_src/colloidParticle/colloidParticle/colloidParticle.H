@@ -30,6 +30,7 @@ SourceFiles
 #include "contiguous.H"
 #include "mathematicalConstants.H"
 #include "wallHydrodynamicsModel.H"
+#include "selfInducedVelocity.H"
 
 namespace Foam
 {
@@ -109,8 +110,26 @@ class colloidParticle
 
         static constexpr label notProbed = -2;
 
+        //- With a self-induced velocity correction (two-way coupling): the
+        //  amplitudes of the particle's own impulse history per decay rate
+        //  (selfInducedVelocity), and the impulse it gave the fluid in this
+        //  time step, not yet seen by the fluid.  They travel with the
+        //  particle; not written (a resumed run starts a new history).
+        selfInducedVelocity::modes selfModes_;
+        vector selfImpulse_;
+
 
     // Private Member Functions
+
+        //- The fluid velocity the drag sees: interpolated, less the
+        //  particle's own disturbance when corrected (selfInducedVelocity),
+        //  that of its source in cell sourceCell
+        vector fluidVelocity
+        (
+            const colloidCloud& cloud,
+            const interpolationCellPoint<vector>& UInterp,
+            const label sourceCell
+        ) const;
 
         //- Velocity change of a wall collision, Eqs. 4.46 and 4.48
         void collideWithWall(const vector& nw, const colloidCloud& cloud);
@@ -145,10 +164,11 @@ class colloidParticle
         //  linearised in the normal direction where dF/dh < 0 (its implicit
         //  part goes to the denominator, as drag's).  Near a wall the drag
         //  is a tensor (issue 10).  With two-way coupling the drag momentum
-        //  goes to the cloud (SPEC 6).
+        //  goes to the cloud (SPEC 6), into sourceCell.
         updateResult updateVelocity
         (
             colloidCloud& cloud,
+            const label sourceCell,
             const vector& Uc,
             const vector& g,
             const scalar dt,
