@@ -95,10 +95,11 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         paths[label] = np.array([p.positions for p in frames])
         d = float(first.d.mean())
         dt = float(job.scene["run"]["dt"])
-        n_coll = collisions_in_log(job.case_dir)
+        n_coll = collisions_in_log(job.case_dir)  # None: no solver log to count them in (a failed check below)
         # One step of approach past contact per collision: a post-collision direction that still approaches
         # (probability 1/2, SPEC 5) moves the pair one more step closer before it collides again
-        overlap_allowed = max(n_coll, 1) * c["relative_speed_before"] * dt
+        n_allowed = max(n_coll or 0, 1)
+        overlap_allowed = n_allowed * c["relative_speed_before"] * dt
         result.data[case] = {**c, "masses": m, "diameters": first.d, "collisions": n_coll,
                              "velocities_before": first.U, "velocities_after": last.U,
                              "min_centre_distance": float(centres.min())}
@@ -114,7 +115,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         result.check(f"{label}: kinetic energy conserved", c["energy_error"] <= RTOL, c["energy_error"],
                      f"<= {RTOL:g} relative")
         result.check(f"{label}: no overlap beyond one step per collision", centres.min() >= d - overlap_allowed * (1 + 1e-9),
-                     centres.min() / d, f">= 1 - n |Δu| dt / d = {1 - overlap_allowed / d:.4g} (centre distance / d, n = {max(n_coll, 1)} "
+                     centres.min() / d, f">= 1 - n |Δu| dt / d = {1 - overlap_allowed / d:.4g} (centre distance / d, n = {n_allowed} "
                      "collisions)")
         for i in range(2):
             momentum_rows.append([label, i + 1, _vec(first.U[i]), _vec(last.U[i]), _vec(m[i] * first.U[i]),
