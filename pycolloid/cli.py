@@ -123,7 +123,9 @@ def forces(out_dir: Path) -> None:
 def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool) -> None:
     """Run colloidalFoam on CASE_DIR: mesh, decompose, solve, reconstruct (logs in CASE_DIR/log.*).
 
-    Ctrl-C stops the solver after it writes the current time; --resume continues.
+    Ctrl-C (or SIGTERM, SIGHUP) stops the solver after it writes the current time; --resume
+    continues, from the latest complete time (a damaged one is moved to CASE_DIR/damaged/).
+    --force deletes the results only of a case `pycolloid new` wrote.
     """
     from pycolloid.run import RunInterrupted, run_case
 
@@ -131,7 +133,7 @@ def run(case_dir: Path, n_procs: int, resume: bool, force: bool, progress: bool)
         result = run_case(case_dir, np=n_procs, resume=resume, progress=progress, force=force)
     except RunInterrupted as stop:
         click.secho(str(stop), fg="yellow", err=True)
-        sys.exit(130)
+        sys.exit(128 + stop.signal)  # the shell's convention: 130 after Ctrl-C, 143 after SIGTERM
     click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
 
 

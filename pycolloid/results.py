@@ -271,6 +271,53 @@ def time_dirs(folder: str | os.PathLike[str]) -> dict[float, str]:
     return dict(sorted(found.items()))
 
 
+# --------------------------------------------------------------------------
+# Which folders pycolloid wrote (what --force may delete)
+# --------------------------------------------------------------------------
+
+#: The file `pycolloid new` writes into every case: `--force` deletes nothing in a folder without it.
+CASE_MARKER = ".pycolloid-case"
+
+#: Top-level names of a case that pycolloid or the OpenFOAM tools it runs write (besides time folders).
+_CASE_ENTRIES = re.compile(
+    r"^(system|constant|scene\.toml|processor\d+|postProcessing|VTK|plots|dynamicCode|damaged|log\..+|"
+    + re.escape(CASE_MARKER) + r"|\.pycolloid-run\.lock)$"
+)
+
+
+def marker_text(version: str, source: str) -> str:
+    """What the case marker says (a reader who finds the file learns what it protects)."""
+    return (f"A case written by pycolloid {version} from scene {source}.\n"
+            "`pycolloid new --force` may replace this folder and `pycolloid run --force` may delete its\n"
+            "results; both refuse a folder without this file, or one holding files they did not write.\n")
+
+
+def written_by_pycolloid(case_dir: str | os.PathLike[str]) -> bool:
+    """True for a case folder pycolloid wrote: it holds the marker, or (a case written before
+    the marker existed) its system/controlDict opens with pycolloid's banner."""
+    case_dir = Path(case_dir)
+    if (case_dir / CASE_MARKER).is_file():
+        return True
+    try:
+        with (case_dir / "system" / "controlDict").open("rb") as f:
+            head = f.read(400)
+    except OSError:
+        return False
+    return b"Written by pycolloid" in head
+
+
+def foreign_entries(case_dir: str | os.PathLike[str]) -> list[str]:
+    """Top-level entries of a case folder that neither pycolloid nor OpenFOAM's tools write
+    (a user's own files), sorted."""
+    case_dir = Path(case_dir)
+    try:
+        names = os.listdir(case_dir)
+    except OSError:
+        return []
+    return sorted(n for n in names if not (_CASE_ENTRIES.match(n) or
+                                           (_TIME_NAME.match(n) and (case_dir / n).is_dir())))
+
+
 def processor_dirs(case_dir: str | os.PathLike[str]) -> list[tuple[int, Path]]:
     """``[(rank, CASE/processorN), ...]`` sorted by rank."""
     case_dir = Path(case_dir)

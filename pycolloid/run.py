@@ -22,6 +22,7 @@ without ``force=True``, which first removes every result time (times after
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import fcntl
 import math
 import os
@@ -30,9 +31,10 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time as _time
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
@@ -48,9 +50,9 @@ from pycolloid.foamenv import (
     runtime_env,
     solver_path,
 )
-from pycolloid.results import CLOUD_NAME, processor_dirs, time_dirs
+from pycolloid.results import CASE_MARKER, CLOUD_NAME, processor_dirs, read_cloud, time_dirs, written_by_pycolloid
 
-__all__ = ["RunInterrupted", "RunResult", "SolverProgress", "case_state", "run_case"]
+__all__ = ["RunInterrupted", "RunResult", "SolverProgress", "case_state", "run_case", "time_problem"]
 
 #: The signal OpenFOAM is told to treat as "write now and stop" (-opt-switch stopAtWriteNowSignal).
 STOP_SIGNAL = signal.SIGUSR1
@@ -86,14 +88,17 @@ class RunResult:
 
 
 class RunInterrupted(KeyboardInterrupt):
-    """The run was stopped by Ctrl-C; every written time is intact.  ``result`` says where it stands."""
+    """The run was stopped by Ctrl-C (or SIGTERM, SIGHUP); every written time is intact.
+    ``result`` says where it stands, ``signal`` which signal stopped it."""
 
-    def __init__(self, result: RunResult) -> None:
+    def __init__(self, result: RunResult, signum: int = signal.SIGINT) -> None:
+        name = signal.Signals(signum).name if signum in signal.Signals._value2member_map_ else str(signum)
         super().__init__(
-            f"{result.case_dir}: stopped at t = {result.latest_time:g} s (endTime {result.end_time:g}); "
+            f"{result.case_dir}: stopped by {name} at t = {result.latest_time:g} s (endTime {result.end_time:g}); "
             f"continue with `pycolloid run {result.case_dir} --resume`"
         )
         self.result = result
+        self.signal = signum
 
 
 # --------------------------------------------------------------------------
@@ -346,32 +351,58 @@ def _case_lock(case_dir: Path) -> Iterator[None]:
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
+#: Signals that end a run as Ctrl-C does: the solver writes the time it is on and ends.
+STOP_REQUESTS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+#: After SIGTERM or SIGHUP (a session or a batch system ending pycolloid, which will not wait
+#: long) the solver has this long to write and end before it is terminated, then killed [s].
+TERM_GRACE = (3.0, 4.5)
+
+
 class _Stopper:
-    """SIGINT handler for the duration of a run: ask the solver to write and stop, then insist."""
+    """Handler of SIGINT, SIGTERM and SIGHUP for the duration of a run: ask the solver to write
+    and stop, then insist (a second signal terminates it, a third kills it; after SIGTERM or
+    SIGHUP that follows by itself after TERM_GRACE)."""
 
     def __init__(self) -> None:
         self.proc: subprocess.Popen[str] | None = None
         self.requests = 0
         self.sent = 0
-        self.previous: Any = None
+        self.signal: int | None = None  #: the first signal received
+        self.previous: dict[int, Any] = {}
+        self.timers: list[threading.Timer] = []
 
     def __enter__(self) -> _Stopper:  # noqa: PYI034
-        try:
-            self.previous = signal.signal(signal.SIGINT, self._handle)
-        except ValueError:  # not the main thread: Ctrl-C cannot reach us anyway
-            self.previous = None
+        for signum in STOP_REQUESTS:
+            try:
+                self.previous[signum] = signal.signal(signum, self._handle)
+            except ValueError:  # not the main thread: signals cannot reach us anyway
+                break
         return self
 
     def __exit__(self, *exc: object) -> None:
-        if self.previous is not None:
-            signal.signal(signal.SIGINT, self.previous)
+        for timer in self.timers:
+            timer.cancel()
+        for signum, handler in self.previous.items():
+            signal.signal(signum, handler)
 
     def attach(self, proc: subprocess.Popen[str]) -> None:
         self.proc = proc
         self._send()
 
     def _handle(self, signum: int, frame: object) -> None:
+        if self.signal is None:
+            self.signal = signum
         self.requests += 1
+        if signum != signal.SIGINT and not self.timers:
+            for delay in TERM_GRACE:
+                timer = threading.Timer(delay, self._insist)
+                timer.daemon = True
+                timer.start()
+                self.timers.append(timer)
+        self._send()
+
+    def _insist(self) -> None:
+        self.requests = max(self.requests, self.sent + 1)
         self._send()
 
     def _send(self) -> None:
@@ -396,7 +427,30 @@ class _Stopper:
         if self.proc is not None and self.proc.poll() is None:
             with contextlib.suppress(ProcessLookupError):
                 os.killpg(self.proc.pid, signal.SIGTERM)
-            self.proc.wait()
+            try:
+                self.proc.wait(timeout=TERM_GRACE[1])
+            except subprocess.TimeoutExpired:
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait()
+
+
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def _die_with_parent(parent: int) -> Callable[[], None]:
+    """preexec_fn of the solver (or mpirun): the kernel sends it SIGTERM when pycolloid dies,
+    even by SIGKILL, which no handler sees (prctl PR_SET_PDEATHSIG); mpirun then ends its ranks."""
+    def preexec() -> None:
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+        except (OSError, AttributeError):
+            return  # not Linux: the solver is ended by the signal handlers only
+        if os.getppid() != parent:  # pycolloid died before prctl took effect
+            os._exit(1)
+
+    return preexec
 
 
 def _solver_command(n_procs: int) -> list[str]:
@@ -414,14 +468,17 @@ def _solver_command(n_procs: int) -> list[str]:
 def _stream_solver(args: list[str], case_dir: Path, log: TextIO, progress: SolverProgress) -> tuple[int, int, str]:
     """Run the solver, teeing its output to the log and the progress parser.
 
-    Returns (exit code, number of Ctrl-C presses, this run's output).
+    Returns (exit code, the first stop signal received (0 if none), this run's output).
     """
     lines: deque[str] = deque(maxlen=5000)  # the tail, for the error message; the log has it all
     with _Stopper() as stopper:
+        env = runtime_env()
+        env["PWD"] = str(case_dir)  # OpenFOAM warns when PWD is not its working directory
         proc = subprocess.Popen(
             args,
             cwd=case_dir,
-            env=runtime_env(),
+            env=env,
+            preexec_fn=_die_with_parent(os.getpid()),
             stdin=subprocess.DEVNULL,
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
@@ -442,7 +499,7 @@ def _stream_solver(args: list[str], case_dir: Path, log: TextIO, progress: Solve
         except BaseException:
             stopper.kill()
             raise
-    return rc, stopper.requests, "".join(lines)
+    return rc, stopper.signal or 0, "".join(lines)
 
 
 def _remove_results(case_dir: Path, state: CaseState) -> None:
@@ -453,6 +510,101 @@ def _remove_results(case_dir: Path, state: CaseState) -> None:
     for _, proc in processor_dirs(case_dir):
         shutil.rmtree(proc)
     shutil.rmtree(case_dir / "postProcessing", ignore_errors=True)
+
+
+# --------------------------------------------------------------------------
+# Damaged time folders (a kill during a write, a hand edit): never resumed from
+# --------------------------------------------------------------------------
+
+#: Where --resume moves the copies of a time it cannot continue from (nothing is deleted).
+DAMAGED_DIR = "damaged"
+
+
+def _time_copies(case_dir: Path, state: CaseState, t: float) -> list[Path]:
+    """Every folder holding write time t: the case's and each processor's."""
+    copies = [case_dir / state.root_times[t]] if t in state.root_times else []
+    name = state.proc_times.get(t) or state.root_times[t]
+    copies += [proc / name for _, proc in processor_dirs(case_dir)] if t in state.proc_times else []
+    return copies
+
+
+def _copy_problem(folder: Path, t: float, fields: list[str]) -> tuple[str | None, int | None, int | None]:
+    """(what makes this copy of a time unusable, or None; its particles; its accounting's inDomain)."""
+    if not folder.is_dir():
+        return f"{folder}: missing", None, None
+    clock = folder / "uniform" / "time"
+    try:
+        _, d = foamfile.read_foam_file(clock)
+    except (OSError, PycolloidError) as exc:
+        return f"{clock}: {'missing' if not clock.exists() else 'unreadable'} ({exc})", None, None
+    value, index = d.get("value"), d.get("index")
+    if not isinstance(value, (int, float)) or not isinstance(index, int) or abs(value - t) > 1e-6 * max(abs(t), 1e-300):
+        return f"{clock}: value {value!r}, index {index!r} do not describe time {t:g}", None, None
+    for name in fields:
+        if not (folder / name).is_file():
+            return f"{folder / name}: missing (the start time has it)", None, None
+    book = folder / "uniform" / "lagrangian" / CLOUD_NAME / "particleAccounting"
+    try:
+        _, acc = foamfile.read_foam_file(book)
+        in_domain = int(acc["inDomain"])
+    except (OSError, PycolloidError, KeyError, TypeError, ValueError) as exc:
+        return f"{book}: {'missing' if not book.exists() else 'unreadable'} ({exc})", None, None
+    cloud = folder / "lagrangian" / CLOUD_NAME
+    if cloud.is_dir() and not any((cloud / f).exists() for f in ("positions", "positions.gz")):
+        return None, None, in_domain  # decomposed from a reconstructed time: barycentric coordinates only
+    try:
+        n = len(read_cloud(cloud, t))
+    except (OSError, PycolloidError, ValueError) as exc:
+        return f"{cloud}: unreadable ({exc})", None, in_domain
+    return None, n, in_domain
+
+
+def time_problem(case_dir: str | os.PathLike[str], t: float) -> str | None:
+    """Why write time t of a case cannot be resumed from (a file missing, unreadable, or particles
+    that disagree with the accounting), or None when every copy of it is complete."""
+    case_dir = Path(case_dir)
+    state = case_state(case_dir)
+    start = case_dir / state.root_times.get(state.start_time, "0")
+    fields = sorted(e.name for e in os.scandir(start) if e.is_file()) if start.is_dir() else []
+    procs = [c for c in _time_copies(case_dir, state, t) if c.parent != case_dir]
+    for copy in _time_copies(case_dir, state, t):
+        problem, n, in_domain = _copy_problem(copy, t, fields)
+        if problem:
+            return problem
+        if copy.parent == case_dir and n is not None and n != in_domain:
+            return (f"{copy / 'lagrangian' / CLOUD_NAME}: {n} particles, but the accounting of that time "
+                    f"counts {in_domain} in the domain")
+    counts = [_copy_problem(c, t, fields) for c in procs]
+    if counts and all(n is not None for _, n, _ in counts):
+        total, in_domain = sum(n for _, n, _ in counts), counts[0][2]
+        if total != in_domain:
+            return (f"{procs[0].parent.parent}/processor*/{procs[0].name}: {total} particles on the ranks, "
+                    f"but the accounting of that time counts {in_domain} in the domain")
+    return None
+
+
+def _set_aside_damaged(case_dir: Path, state: CaseState) -> CaseState:
+    """--resume: move the latest times that cannot be continued from into CASE/damaged/ (saying so),
+    so that the run continues from the latest complete one."""
+    while state.result_times:
+        t = state.result_times[-1]
+        problem = time_problem(case_dir, t)
+        if problem is None:
+            break
+        copies = _time_copies(case_dir, state, t)
+        dest = case_dir / DAMAGED_DIR / copies[0].name
+        n = 1
+        while dest.exists():
+            n += 1
+            dest = case_dir / DAMAGED_DIR / f"{copies[0].name}.{n}"
+        for copy in (c for c in copies if c.exists()):
+            target = dest if copy.parent == case_dir else dest / copy.parent.name
+            target.parent.mkdir(parents=True, exist_ok=True)
+            os.rename(copy, target)
+        state = case_state(case_dir)
+        print(f"{problem}: time {t:g} cannot be resumed from; moved to {dest}; resuming from "
+              f"t = {state.latest:g}", file=sys.stderr, flush=True)
+    return state
 
 
 def _has_mesh(folder: Path) -> bool:
@@ -496,17 +648,28 @@ def run_case(
     n_procs = int(np)
     if n_procs < 1:
         raise PycolloidError(f"np = {np}: accepted: a number of processes >= 1")
+    if resume and force:
+        raise PycolloidError(f"{case_dir}: --resume (continue the results) and --force (delete them) "
+                             "contradict each other; give one of them")
     state = case_state(case_dir)
     with _case_lock(case_dir):
         if force:
+            if not written_by_pycolloid(case_dir):
+                raise PycolloidError(
+                    f"{case_dir}: not a case pycolloid wrote (no {CASE_MARKER} file); --force deletes results "
+                    "only of pycolloid's cases: remove the time folders yourself, or write the case with `pycolloid new`")
             _remove_results(case_dir, state)
             state = case_state(case_dir)
         elif state.result_times and not resume:
+            if state.finished:
+                advice = "use --force (force=True) to delete its results and run it again"
+            else:
+                advice = ("use --resume (resume=True) to continue it or --force (force=True) to delete its "
+                          "results and run again")
             what = "finished" if state.finished else f"has results up to t = {state.latest:g} s (endTime {state.end_time:g})"
-            raise PycolloidError(
-                f"{case_dir}: the run {what}; use --resume (resume=True) to continue it "
-                "or --force (force=True) to delete its results and run again"
-            )
+            raise PycolloidError(f"{case_dir}: the run {what}; {advice}")
+        if resume:
+            state = _set_aside_damaged(case_dir, state)
         if resume and state.finished:
             if state.unreconstructed:
                 run_tool(["reconstructPar", "-newTimes"], case_dir, "reconstructPar")
@@ -565,7 +728,7 @@ def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseStat
             run_tool(["reconstructPar", "-newTimes"], case_dir, "reconstructPar", check=False)
         result = _result(case_dir, n_procs, start, counts, _time.perf_counter() - started, interrupted=True)
         if not result.finished:
-            raise RunInterrupted(result)
+            raise RunInterrupted(result, stops)
         return result
     if rc != 0:
         text = _RANK_PREFIX.sub("", output)
@@ -576,7 +739,15 @@ def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseStat
         raise SolverError(f"{message}\nFull log: {log_path}")
     if n_procs > 1:
         run_tool(["reconstructPar", "-newTimes"], case_dir, "reconstructPar")
-    return _result(case_dir, n_procs, start, counts, _time.perf_counter() - started)
+    result = _result(case_dir, n_procs, start, counts, _time.perf_counter() - started)
+    if not result.finished:
+        # The solver writes its end time whatever the schedule; a run that ends without it has lost
+        # its final state (a solver that is not colloidalFoam's, or stopAt changed in controlDict)
+        raise SolverError(
+            f"{case_dir}: the solver ended (exit 0) at t = {result.latest_time:g} s without writing endTime "
+            f"{result.end_time:g} s (the latest written time); check stopAt, endTime and writeInterval "
+            f"in {control}\nFull log: {log_path}")
+    return result
 
 
 def _catch_up_steps(control: Path, start: float) -> tuple[int, float] | None:

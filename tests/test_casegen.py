@@ -193,6 +193,7 @@ def test_case_layout(tmp_path: Path) -> None:
     files = {str(p.relative_to(case)) for p in case.rglob("*") if p.is_file()}
     cloud = f"0/lagrangian/{CLOUD_NAME}"
     assert files == {
+        ".pycolloid-case",  # what --force may replace
         "system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution",
         "system/decomposeParDict", "constant/transportProperties", "constant/g",
         "constant/particleProperties", "0/U", "0/p",
@@ -300,9 +301,9 @@ def test_decomposition(tmp_path: Path) -> None:
 
 
 def _old_case(tmp_path: Path) -> Path:
-    case = tmp_path / "case"
-    case.mkdir()
-    (case / "marker").write_text("old")
+    """A case pycolloid wrote, with a file of the old case's that a replacement must not keep."""
+    case = write_case(Scene.from_dict(SMALL), tmp_path / "case")
+    (case / "0" / "marker").write_text("old")
     return case
 
 
@@ -314,13 +315,13 @@ def test_existing_case_is_never_overwritten_without_force(tmp_path: Path) -> Non
     case = _old_case(tmp_path)
     with pytest.raises(CaseExistsError, match="use --force"):
         write_case(Scene.from_dict(SMALL), case)
-    assert [p.name for p in case.iterdir()] == ["marker"] and _leftovers(tmp_path) == []
+    assert (case / "0" / "marker").read_text() == "old" and _leftovers(tmp_path) == []
 
 
 def test_force_replaces_the_old_case(tmp_path: Path) -> None:
     case = _old_case(tmp_path)
     write_case(Scene.from_dict(SMALL), case, force=True)
-    assert not (case / "marker").exists() and (case / "system" / "controlDict").is_file()
+    assert not (case / "0" / "marker").exists() and (case / "system" / "controlDict").is_file()
     assert _leftovers(tmp_path) == []
 
 
@@ -344,7 +345,7 @@ def test_failed_forced_write_keeps_the_old_case(tmp_path: Path) -> None:
     case = _old_case(tmp_path)
     with pytest.raises(OSError, match="simulated"):
         write_case(Scene.from_dict(SMALL), case, force=True)
-    assert [p.name for p in case.iterdir()] == ["marker"] and _leftovers(tmp_path) == []
+    assert (case / "0" / "marker").read_text() == "old" and _leftovers(tmp_path) == []
 
 
 def test_a_file_in_the_way_is_refused_even_with_force(tmp_path: Path) -> None:

@@ -44,6 +44,12 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // The time index of the last time written: a run whose end time is not
+    // on the write schedule (writeInterval not dividing endTime, or longer
+    // than the run) writes it all the same, so that no run ends without its
+    // final state
+    label lastWritten = runTime.timeIndex();
+
     while (runTime.loop())
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
@@ -69,6 +75,18 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (runTime.writeTime())
+        {
+            lastWritten = runTime.timeIndex();
+        }
+        else if (runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue())
+        {
+            // The last step of the run, off the schedule
+            runTime.writeNow();
+            lastWritten = runTime.timeIndex();
+            Info<< "Wrote the end time " << runTime.timeName()
+                << " (not a write time of the schedule)" << nl;
+        }
 
         cloud.report();
         printMoveCpu(moveCpu);

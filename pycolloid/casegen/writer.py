@@ -4,8 +4,9 @@ Dictionaries come from the jinja2 templates next to this file (values go
 through `foamfile.dumps`, the `foam` filter); the initial cloud is written in
 bulk with `foamfile`'s lagrangian writers.  A case is built in a temporary
 sibling folder and renamed into place, so a case folder is either complete
-or absent; an existing one is replaced only with force=True, and only after
-the new one is complete.
+or absent; an existing one is replaced only with force=True, only after the
+new one is complete, and only when it is a case pycolloid wrote (it holds the
+marker file ``.pycolloid-case``) holding no file of the user's.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ import numpy as np
 import pycolloid
 from pycolloid import foamfile, physics
 from pycolloid.errors import PycolloidError
+from pycolloid.results import CASE_MARKER, foreign_entries, marker_text, written_by_pycolloid
 from pycolloid.scene import Patch, Scene
 
 __all__ = ["CLOUD_NAME", "CaseExistsError", "new_case", "render_case", "time_name", "write_case"]
@@ -111,14 +113,22 @@ def time_name(value: float, precision: int) -> str:
 
 
 def _write(scene: Scene, case_dir: Path, force: bool, extra: Mapping[str, bytes]) -> Path:
-    case_dir = case_dir.absolute()
+    case_dir = Path(os.path.abspath(case_dir))  # "." and ".." resolved: the folder has a name
     _refuse_existing(case_dir, force)
-    case_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{case_dir.name}.tmp-", dir=case_dir.parent))
+    try:
+        case_dir.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{case_dir.name}.tmp-", dir=case_dir.parent))
+    except OSError as exc:
+        raise PycolloidError(f"{case_dir}: cannot create the case folder here: "
+                             f"{exc.strerror or exc} ({exc.filename or case_dir.parent})") from exc
     os.chmod(tmp, 0o755)  # mkdtemp makes it private; the case is an ordinary folder
     try:
         _fill(scene, tmp, extra)
         _move_into_place(tmp, case_dir, force)
+    except OSError as exc:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise PycolloidError(f"{case_dir}: writing the case failed: {exc.strerror or exc}"
+                             f"{f' ({exc.filename})' if exc.filename else ''}; nothing was changed") from exc
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -126,15 +136,29 @@ def _write(scene: Scene, case_dir: Path, force: bool, extra: Mapping[str, bytes]
 
 
 def _refuse_existing(case_dir: Path, force: bool) -> None:
+    """A case is written where nothing is, or (force) over a case pycolloid wrote and nothing else."""
     if case_dir.is_symlink() or (case_dir.exists() and not case_dir.is_dir()):
         raise CaseExistsError(f"{case_dir}: exists and is not a case folder; remove it or choose another name")
-    if case_dir.exists() and not force:
+    if not case_dir.exists():
+        return
+    if not force:
         raise CaseExistsError(f"{case_dir}: the case folder exists; use --force (force=True) to replace it")
+    if not written_by_pycolloid(case_dir):
+        raise CaseExistsError(
+            f"{case_dir}: exists and is not a case pycolloid wrote (no {CASE_MARKER} file); --force replaces "
+            "only pycolloid's cases: choose another folder, or remove this one yourself")
+    foreign = foreign_entries(case_dir)
+    if foreign:
+        shown = ", ".join(foreign[:8]) + (f" and {len(foreign) - 8} more" if len(foreign) > 8 else "")
+        raise CaseExistsError(
+            f"{case_dir}: the case holds files pycolloid did not write ({shown}); --force would delete them: "
+            "move them out of the case first")
 
 
 def _fill(scene: Scene, root: Path, extra: Mapping[str, bytes]) -> None:
     for rel, text in render_case(scene).items():
         _write_text(root / rel, text)
+    _write_text(root / CASE_MARKER, marker_text(pycolloid.__version__, scene.source))
     _write_cloud(scene, root / time_name(scene.run.start_time, _time_precision(scene)))
     for rel, data in extra.items():
         (root / rel).write_bytes(data)

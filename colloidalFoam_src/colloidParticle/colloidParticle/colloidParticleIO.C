@@ -3,6 +3,8 @@
 #include "IOField.H"
 #include "colloidCloud.H"
 
+#include <cmath>
+
 const std::size_t Foam::colloidParticle::sizeofFields
 (
     sizeof(colloidParticle) - sizeof(particle)
@@ -76,6 +78,20 @@ void Foam::colloidParticle::readFields(Cloud<colloidParticle>& c)
         c.fieldIOobject("adsorbedPatch", optional),
         valid
     );
+
+    // A hand-edited field is checked as the scene is: a diameter must be a
+    // finite number > 0 (the drag, the radius in h and every force divide by it)
+    forAll(d, j)
+    {
+        if (!(d[j] > 0) || !std::isfinite(d[j]))
+        {
+            FatalErrorInFunction
+                << "particle " << j << " of " << d.size() << " has diameter "
+                << d[j] << " in " << d.objectPath()
+                << ": need a finite diameter > 0 [m]"
+                << exit(FatalError);
+        }
+    }
 
     label i = 0;
     for (colloidParticle& p : c)

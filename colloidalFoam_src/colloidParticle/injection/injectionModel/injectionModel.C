@@ -31,6 +31,22 @@ namespace
         }
     };
 
+    //- A particle of this radius centred at x is clear of every wall
+    //  (surface separation h > 0, as the initial list requires): a draw that
+    //  is not is drawn again.  The wall faces of all processors are known to
+    //  every processor, so every processor decides alike
+    bool clearOfWalls
+    (
+        const Foam::colloidCloud& cloud,
+        const Foam::point& x,
+        const Foam::label celli,
+        const Foam::scalar radius
+    )
+    {
+        const auto wall = cloud.walls().nearest(x, celli, radius);
+        return !wall.found || wall.distance > radius;
+    }
+
     void refuse
     (
         const Foam::dictionary& dict,
@@ -292,7 +308,7 @@ Foam::label Foam::injectionModel::inject
             FatalErrorInFunction
                 << "injection box " << boxMin_ << " " << boxMax_
                 << ": " << todo.size() << " of " << n << " positions still"
-                << " outside the mesh"
+                << " outside the mesh or within a particle radius of a wall"
                 << (fluxWeighted_ ? " (or rejected by the flux weighting)" : "")
                 << " after " << maxPositionRounds
                 << " draws; does the box overlap the mesh"
@@ -311,6 +327,7 @@ Foam::label Foam::injectionModel::inject
             if
             (
                 cells[i] >= 0
+             && clearOfWalls(cloud, x[i], cells[i], 0.5*d[i])
              && (
                     !fluxWeighted_
                  || accept < mag(speed->interpolate(x[i], cells[i]))
