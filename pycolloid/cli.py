@@ -76,13 +76,13 @@ def doctor() -> None:
 @main.command()
 @click.argument("scene", type=click.Path(path_type=Path))
 @click.argument("case_dir", type=click.Path(path_type=Path))
-@click.option("--force", is_flag=True, help="Replace an existing case folder.")
+@click.option("--force", is_flag=True, help="Replace an existing case folder (only one pycolloid wrote).")
 @user_errors
 def new(scene: Path, case_dir: Path, force: bool) -> None:
     """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE."""
     from pycolloid.casegen import new_case
 
-    path = new_case(scene, case_dir, force=force)
+    path = new_case(scene, case_dir, force=force, warn=lambda text: click.secho(f"warning: {text}", fg="yellow", err=True))
     click.echo(f"wrote case {path}")
 
 

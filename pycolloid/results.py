@@ -432,11 +432,29 @@ class CaseResults:
     def _read(self, t: float) -> Particles:
         name = self._names[t]
         if not self.is_decomposed(t):
-            return read_cloud(self.case_dir / name / "lagrangian" / self.cloud, t)
+            cloud = self.case_dir / name / "lagrangian" / self.cloud
+            if not cloud.is_dir():
+                self._check_empty(self.case_dir / name)
+            return read_cloud(cloud, t)
         folders = [(rank, folder / name / "lagrangian" / self.cloud) for rank, folder in self._procs]
         if any(d.is_dir() and _field_path(d, "positions") is None for _, d in folders):
             return self._read_without_positions(t, name, folders)
         return _concatenate([read_cloud(d, t) for _, d in folders], [r for r, _ in folders], t)
+
+    def _check_empty(self, time_dir: Path) -> None:
+        """A time with no cloud folder holds no particle, unless its accounting says otherwise
+        (a folder lost or removed): then reading it as empty would be wrong."""
+        book = time_dir / "uniform" / "lagrangian" / self.cloud / "particleAccounting"
+        if not book.is_file():
+            return
+        try:
+            _, d = foamfile.read_foam_file(book)
+            in_domain = int(d.get("inDomain", 0))
+        except (FoamFileError, OSError, TypeError, ValueError, UnicodeDecodeError):
+            return
+        if in_domain:
+            raise FoamFileError(f"{time_dir / 'lagrangian' / self.cloud}: missing, but {book} counts "
+                                f"{in_domain} particles in the domain at that time; the time folder is damaged")
 
     def _read_without_positions(self, t: float, name: str, folders: list[tuple[int, Path]]) -> Particles:
         """A decomposed time without 'positions' (decomposePar's output): the case folder's

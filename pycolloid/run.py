@@ -147,7 +147,12 @@ def case_state(case_dir: str | os.PathLike[str]) -> CaseState:
     control = case_dir / "system" / "controlDict"
     if not control.is_file():
         raise PycolloidError(f"{case_dir}: not an OpenFOAM case (no system/controlDict); write one with `pycolloid new`")
-    _, d = foamfile.read_foam_file(control)
+    try:
+        control.read_bytes().decode("utf-8")  # pycolloid edits it as text (startFrom)
+        _, d = foamfile.read_foam_file(control)
+    except UnicodeDecodeError as exc:
+        raise PycolloidError(f"{control}: not a text file in UTF-8 (byte {exc.object[exc.start]:#04x} at offset "
+                             f"{exc.start}); accepted: an OpenFOAM dictionary in ASCII/UTF-8") from exc
     procs = processor_dirs(case_dir)
     return CaseState(
         start_time=_number(d, "startTime", control),
@@ -734,7 +739,10 @@ def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseStat
         text = _RANK_PREFIX.sub("", output)
         # Every rank prints the same FATAL ERROR block: describe_failure shows the first
         message = describe_failure(args, rc, text, case_dir)
-        if fatal_error_text(text) is None and rc < 0:
+        divergence = _divergence(text, rc)
+        if divergence:  # the stack trace stays in the log
+            message = divergence + "\n" + re.sub(r"^#\d+ .*\n?", "", message, flags=re.MULTILINE)
+        elif fatal_error_text(text) is None and rc < 0:
             message += f"\n(the solver was killed by signal {-rc})"
         raise SolverError(f"{message}\nFull log: {log_path}")
     if n_procs > 1:
@@ -748,6 +756,30 @@ def _run(case_dir: Path, n_procs: int, resume: bool, show: bool, state: CaseStat
             f"{result.end_time:g} s (the latest written time); check stopAt, endTime and writeInterval "
             f"in {control}\nFull log: {log_path}")
     return result
+
+
+_COURANT_LINE = re.compile(r"^Courant Number mean: (\S+) max: (\S+)", re.MULTILINE)
+_TIME_LINES = re.compile(r"^Time = (\S+)", re.MULTILINE)
+
+
+def _divergence(output: str, rc: int) -> str | None:
+    """What diverged, when the solver died of a floating-point exception (SIGFPE, sigFpe's trap)."""
+    if rc != -signal.SIGFPE and "sigFpe::sigHandler" not in output and "Floating point exception" not in output:
+        return None
+    times = _TIME_LINES.findall(output)
+    courant = _COURANT_LINE.findall(output)
+    where = f" in the step to t = {times[-1]} s" if times else ""
+    text = f"the solver diverged{where}: a floating-point exception (a value became infinite or NaN)"
+    if courant:
+        mean, peak = courant[-1]
+        text += f"; the flow's Courant number was {peak} at most (mean {mean})"
+        try:
+            if float(peak) > 1:
+                text += (": above 1, the time step is too long for the flow (reduce run.dt, or check "
+                         "fluid.nu, which is kinematic [m^2/s], and the velocities)")
+        except ValueError:
+            pass
+    return text + "."
 
 
 def _catch_up_steps(control: Path, start: float) -> tuple[int, float] | None:

@@ -13,9 +13,11 @@ Section numbers ("SPEC 4") refer to shared/SPEC.md.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import json
 import math
+import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -271,6 +273,9 @@ class Scene:
     seed: int = 1
     description: str = ""
     source: str = "<dict>"
+    #: Values that are valid but likely mistakes (a unit slip, a key no model reads), one line each
+    #: naming the file, key and value; a key listed in the scene's top-level `allow` is not warned of
+    warnings: tuple[str, ...] = ()
 
     @classmethod
     def from_toml(cls, path: str | Path) -> Scene:
@@ -279,8 +284,11 @@ class Scene:
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
         except OSError as exc:
-            raise SceneError(f"{path}: cannot read the scene: {exc.strerror}") from exc
-        except tomllib.TOMLDecodeError as exc:
+            raise SceneError(f"{path}: cannot read the scene: {exc.strerror or exc}") from exc
+        except UnicodeDecodeError as exc:
+            raise SceneError(f"{path}: not a text file in UTF-8 (byte {exc.object[exc.start]:#04x} at offset "
+                             f"{exc.start}); accepted: a TOML scene saved as UTF-8") from exc
+        except (tomllib.TOMLDecodeError, ValueError) as exc:  # ValueError: an integer of > 4300 digits
             raise SceneError(f"{path}: not valid TOML: {exc}") from exc
         return cls.from_dict(data, source=str(path))
 
@@ -344,6 +352,8 @@ class _Problems:
     def __init__(self, source: str) -> None:
         self.source = source
         self.items: list[str] = []
+        self.warnings: list[str] = []
+        self.allow: frozenset[str] = frozenset()  # keys the scene accepts on purpose (top-level allow)
         # Relative paths in the scene (particles.file) are relative to the scene file.
         self.base_dir = Path(source).parent if not source.startswith("<") else Path.cwd()
 
@@ -353,6 +363,12 @@ class _Problems:
 
     def note(self, text: str) -> None:
         self.items.append(text)
+
+    def warn(self, path: str, value: Any, problem: str, accepted: str) -> None:
+        """A valid value that is likely a mistake: said, not refused (`allow = ["<path>"]` silences it)."""
+        if path not in self.allow:
+            self.warnings.append(f"{self.source}: {path} = {show(value)}: {problem}; expected: {accepted} "
+                                 f'(if it is meant, add "{path}" to the top-level allow = [...] of the scene)')
 
     def raise_if_any(self) -> None:
         if not self.items:
@@ -365,6 +381,14 @@ class _Problems:
 
 def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+
+
+def _finite(x: Any) -> bool:
+    """A finite number as a float64 (a 400-digit integer is not: float() overflows)."""
+    try:
+        return math.isfinite(float(x))
+    except OverflowError:
+        return False
 
 
 def _is_integer(x: Any) -> bool:
@@ -436,7 +460,7 @@ class _Section:
         value = self.raw(name, default, accepted)
         if value is REQUIRED or value is None:
             return None
-        if not _is_number(value) or not math.isfinite(float(value)):
+        if not _is_number(value) or not _finite(value):
             self.problems.add(self.key(name), value, "not finite" if _is_number(value) else "not a number", accepted)
             return None
         if not bound.ok(float(value)):
@@ -505,7 +529,7 @@ def check_vector(problems: _Problems, path: str, value: Any, accepted: str,
     if not isinstance(value, (list, tuple)) or len(value) != length or not all(is_item(v) for v in value):
         problems.add(path, value, f"not a list of {length} {'integers' if integer else 'numbers'}", accepted)
         return None
-    if not all(math.isfinite(float(v)) for v in value):
+    if not all(_finite(v) for v in value):
         problems.add(path, value, "not finite", accepted)
         return None
     if not all(bound.ok(float(v)) for v in value):
@@ -527,13 +551,16 @@ def did_you_mean(word: str, choices: Iterable[str]) -> str:
 # --------------------------------------------------------------------------
 
 TOP_KEYS = ("description", "seed", "geometry", "mesh", "fluid", "particles", "injection",
-            "walls", "physics", "colloidal", "run", "parallel")
+            "walls", "physics", "colloidal", "run", "parallel", "allow")
+#: The solver reads the seed as a label (int32)
+SEED_BOUND = _Bound(ge=0, le=2**31 - 1)
 
 
 def _build_scene(problems: _Problems, data: Any) -> Scene | None:
     top = _Section(problems, "", data, TOP_KEYS)
+    problems.allow = _allowed_keys(top)
     description = top.text("description", "")
-    seed = top.integer("seed", 1, NON_NEGATIVE)
+    seed = top.integer("seed", 1, SEED_BOUND)
     geometry = _geometry(_sub(top, "geometry", GEOMETRY_KEYS))
     mesh = _mesh(_sub(top, "mesh", MESH_KEYS))
     fluid = _fluid(_sub(top, "fluid", FLUID_KEYS), geometry)
@@ -542,14 +569,171 @@ def _build_scene(problems: _Problems, data: Any) -> Scene | None:
     colloidal = _colloidal(_sub(top, "colloidal", COLLOIDAL_KEYS, optional=True), physics)
     particles = _particles(_sub(top, "particles", PARTICLE_KEYS), geometry)
     injection = _injection(_sub(top, "injection", INJECTION_KEYS, optional=True), geometry)
+    if isinstance(top.data.get("injection"), Mapping) and not top.data["injection"]:
+        problems.add("injection", {}, "an empty table injects nothing",
+                     f'model = {" | ".join(repr(m) for m in INJECTION_MODELS[1:])} with its keys, or no [injection]')
     run = _run(_sub(top, "run", RUN_KEYS))
     parallel = _parallel(_sub(top, "parallel", PARALLEL_KEYS, optional=True), mesh)
     _check_injection_time(problems, injection, run)
     parts = (geometry, mesh, fluid, particles, walls, physics, colloidal, run, parallel, seed, description)
     if problems.items or any(p is None for p in parts):
         return None
-    return Scene(geometry, mesh, fluid, particles, injection, walls, physics, colloidal,  # type: ignore[arg-type]
-                 run, parallel, seed, description, problems.source)  # type: ignore[arg-type]
+    scene = Scene(geometry, mesh, fluid, particles, injection, walls, physics, colloidal,  # type: ignore[arg-type]
+                  run, parallel, seed, description, problems.source)  # type: ignore[arg-type]
+    _check_size(problems, scene)
+    _warn_unused(problems, data, scene)
+    _warn_implausible(problems, scene)
+    return None if problems.items else dataclasses.replace(scene, warnings=tuple(problems.warnings))
+
+
+def _allowed_keys(top: _Section) -> frozenset[str]:
+    """allow = ["fluid.nu", ...]: keys whose plausibility warnings the scene silences on purpose."""
+    value = top.raw("allow", [])
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        top.problems.add("allow", value, "not a list of strings", 'a list of dotted keys, e.g. ["fluid.nu"]')
+        return frozenset()
+    return frozenset(value)
+
+
+# --------------------------------------------------------------------------
+# What the machine can hold; what no model reads; what is likely a unit slip
+# --------------------------------------------------------------------------
+
+#: OpenFOAM counts cells, faces and points in labels (int32 in this build)
+LABEL_MAX = 2**31 - 1
+#: Bytes per cell of a transient incompressible run (mesh addressing, U, p, phi, the matrices)
+#: and per particle (the particle, its fields and the cloud's lists), measured roughly on
+#: colloidalFoam's resident memory; the estimate only has to tell feasible from absurd.
+BYTES_PER_CELL = 2000
+BYTES_PER_PARTICLE = 600
+
+
+def _physical_memory() -> int:
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 2**63 - 1
+
+
+def max_particles(scene: Scene) -> float:
+    """The most particles the run can hold: the initial cloud and every injection (none leaves)."""
+    n = float(len(scene.particles))
+    inj = scene.injection
+    if inj is not None:
+        duration = max(0.0, min(inj.end, scene.run.end_time) - max(inj.start, scene.run.start_time))
+        if inj.model == "perStep":
+            spread = 3 * math.sqrt(inj.count_variance)
+            n += (inj.count_mean + spread) * math.ceil(duration / scene.run.dt)
+        else:
+            n += inj.rate * duration
+    return n
+
+
+def memory_estimate(scene: Scene) -> float:
+    """Bytes the solver needs at most: the mesh and the largest cloud (BYTES_PER_CELL, BYTES_PER_PARTICLE)."""
+    return BYTES_PER_CELL * math.prod(scene.mesh.cells) + BYTES_PER_PARTICLE * max_particles(scene)
+
+
+def _check_size(problems: _Problems, scene: Scene) -> None:
+    """Counts the solver's int32 labels hold, and memory the machine has."""
+    nx, ny, nz = scene.mesh.cells
+    points = (nx + 1) * (ny + 1) * (nz + 1)
+    faces = 3 * nx * ny * nz + nx * ny + ny * nz + nz * nx
+    if max(points, faces) > LABEL_MAX:
+        problems.add("mesh.cells", list(scene.mesh.cells),
+                     f"{points:.3g} points and {faces:.3g} faces: more than OpenFOAM's labels hold ({LABEL_MAX})",
+                     f"cells whose faces number at most {LABEL_MAX:.3g}")
+        return
+    n = max_particles(scene)
+    if n > LABEL_MAX:
+        key = "injection.count_mean" if scene.injection and scene.injection.model == "perStep" else "injection.rate"
+        problems.add(key, getattr(scene.injection, key.split(".")[1]),
+                     f"up to {n:.3g} particles: more than the solver's labels hold ({LABEL_MAX})",
+                     f"at most {LABEL_MAX:.3g} particles over the run")
+        return
+    need, have = memory_estimate(scene), _physical_memory()
+    if need > have:
+        problems.add("mesh.cells", list(scene.mesh.cells),
+                     f"the run needs about {need / 2**30:.3g} GiB ({math.prod(scene.mesh.cells):.3g} cells x "
+                     f"{BYTES_PER_CELL} B, up to {n:.3g} particles x {BYTES_PER_PARTICLE} B); this machine has "
+                     f"{have / 2**30:.3g} GiB", "fewer cells or particles (count_mean, rate, end_time)")
+
+
+def _warn_unused(problems: _Problems, data: Any, scene: Scene) -> None:
+    """Keys given that no model of the scene reads: said, since the run will not use them."""
+    physics, given = scene.physics, data if isinstance(data, Mapping) else {}
+    colloidal = given.get("colloidal") if isinstance(given.get("colloidal"), Mapping) else {}
+    readers = {"hamaker": physics.van_der_waals != "none", "wavelength": physics.van_der_waals != "none",
+               "cutoff": physics.colloidal_on, "force_limit": physics.colloidal_on}
+    for key in ("concentration", "valence", "T", "eps_r", "zeta_particle", "zeta_wall"):
+        readers[key] = physics.double_layer != "none"
+    for key in colloidal:
+        if key in readers and not readers[key]:
+            problems.warn(f"colloidal.{key}", colloidal[key], "no model of [physics] reads it (van_der_waals = "
+                          f'"{physics.van_der_waals}", double_layer = "{physics.double_layer}")',
+                          "a [physics] model that uses it (van_der_waals, double_layer), or no such key")
+    phys = given.get("physics") if isinstance(given.get("physics"), Mapping) else {}
+    if "H0" in phys and not physics.adsorption:
+        problems.warn("physics.H0", phys["H0"], "adsorption is off, so H0 is not used", "adsorption = true, or no H0")
+    inj = given.get("injection") if isinstance(given.get("injection"), Mapping) else {}
+    model = scene.injection.model if scene.injection else "none"
+    for key, reader in (("rate", "poisson"), ("count_mean", "perStep"), ("count_variance", "perStep")):
+        if key in inj and model != reader:
+            problems.warn(f"injection.{key}", inj[key], f'only model = "{reader}" reads it (model = "{model}")',
+                          f'model = "{reader}", or no {key}')
+    if not len(scene.particles) and scene.injection is None:
+        problems.warn("particles", "no particles", "the scene has no initial particles and no injection",
+                      "particles.list/file/positions, or an [injection]")
+
+
+@dataclass(frozen=True)
+class _Plausible:
+    """A likely unit slip: values of `key` outside lo .. hi (inside, when `inverted`) and what was meant."""
+
+    key: str
+    value: Callable[[Scene], float | None]  #: None when no model reads the key
+    lo: float
+    hi: float
+    expected: str
+    inverted: bool = False
+
+    def check(self, problems: _Problems, scene: Scene) -> None:
+        x = self.value(scene)
+        if x is None or (self.lo <= x <= self.hi) != self.inverted:
+            return
+        where = (f"in {_g(self.lo)} .. {_g(self.hi)}, which reads as another unit" if self.inverted
+                 else f"outside the plausible range {_g(self.lo)} .. {_g(self.hi)}")
+        problems.warn(self.key, x, where, self.expected)
+
+
+PLAUSIBLE = (
+    _Plausible("fluid.nu", lambda s: s.fluid.nu, 1e-8, 1e-4,
+               "kinematic viscosity in m^2/s (water 1e-6); 1e-3 is water's dynamic viscosity in Pa s"),
+    # a density of 0.1 .. 30 kg/m^3 reads as g/cm^3; a nearly massless fluid (1e-6) is a test's choice
+    _Plausible("fluid.rho", lambda s: s.fluid.rho, 0.1, 30.0, "a density in kg/m^3 (water 1000), not g/cm^3",
+               inverted=True),
+    _Plausible("particles.rho_p", lambda s: s.particles.rho_p, 0.1, 30.0,
+               "a density in kg/m^3 (polystyrene 1050), not g/cm^3", inverted=True),
+    _Plausible("colloidal.hamaker", lambda s: s.colloidal.hamaker if s.physics.van_der_waals != "none" else None,
+               1e-23, 1e-18, "a Hamaker constant in J (1e-21 to 1e-19 J is typical)"),
+    _Plausible("colloidal.T", lambda s: s.colloidal.T if s.physics.double_layer != "none" else None, 250.0, 400.0,
+               "a temperature in K (298.15 K is 25 deg C), not deg C"),
+    _Plausible("colloidal.concentration",
+               lambda s: s.colloidal.concentration if s.physics.double_layer != "none" else None, 1e-7, 0.5,
+               "a concentration in mol/L (1e-4 to 0.1 typical), not mmol/L"),
+    _Plausible("injection.diameter_mean", lambda s: s.injection.diameter_mean if s.injection else None,
+               1e-9, 1e-4, "a diameter in m (colloids: 1e-8 to 1e-5 m), not um"),
+)
+
+
+def _warn_implausible(problems: _Problems, scene: Scene) -> None:
+    for rule in PLAUSIBLE:
+        rule.check(problems, scene)
+    d = scene.particles.diameters
+    if len(d) and not ((d >= 1e-9) & (d <= 1e-4)).all():
+        i = int(np.flatnonzero((d < 1e-9) | (d > 1e-4))[0])
+        problems.warn("particles", float(d[i]), f"particle {i} has a diameter outside 1e-09 .. 0.0001",
+                      "a diameter in m (colloids: 1e-8 to 1e-5 m), not um")
 
 
 def _sub(parent: _Section, name: str, allowed: Sequence[str], optional: bool = False) -> _Section | None:
@@ -933,7 +1117,7 @@ def _cloud_from_file(sec: _Section) -> _Cloud | None:
 
     try:
         data = _read_cloud_file(path)
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, EOFError) as exc:  # UnicodeDecodeError is a ValueError
         problem = f"cannot read {path}: {getattr(exc, 'strerror', None) or exc}"
         sec.problems.add(sec.key("file"), name, problem, FILE_ACCEPTED)
         return None
@@ -947,12 +1131,18 @@ def _cloud_from_file(sec: _Section) -> _Cloud | None:
 
 
 def _read_cloud_file(path: Path) -> np.ndarray:
-    if path.suffix == ".npy":
-        return np.asarray(np.load(path, allow_pickle=False))
+    if path.is_dir():
+        raise IsADirectoryError(21, "a folder, not a file", str(path))
     if not path.is_file():
         raise FileNotFoundError(2, "No such file", str(path))
-    data = np.loadtxt(path, delimiter="," if path.suffix == ".csv" else None, comments="#", ndmin=2)
-    return data if data.size else np.zeros((0, 4))
+    if path.suffix == ".npy":
+        data = np.asarray(np.load(path, allow_pickle=False))
+    else:
+        data = np.loadtxt(path, delimiter="," if path.suffix == ".csv" else None, comments="#", ndmin=2,
+                          encoding="utf-8")
+    if not data.size:
+        raise ValueError("it holds no particles (no rows)")
+    return data
 
 
 def _empty_cloud(path: Callable[[int, str], str]) -> _Cloud:

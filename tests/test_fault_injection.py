@@ -316,3 +316,80 @@ def test_sigkill_of_pycolloid_leaves_no_solver_running(solver: Path, tmp_path: P
     _set_entry(case / "system" / "controlDict", "endTime", repr(round(state.latest + 0.2, 9)))
     result = run_case(case, np=n_procs, resume=True, progress=False)
     assert result.finished and result.start_time == pytest.approx(state.latest)
+
+
+# --------------------------------------------------------------------------
+# Hand-broken cases, divergence, injection next to a wall
+
+
+def test_load_case_refuses_a_time_whose_cloud_folder_is_lost(reference: Path, tmp_path: Path) -> None:
+    case = tmp_path / "case"
+    shutil.copytree(reference, case)
+    shutil.rmtree(case / "0.2" / "lagrangian")
+    res = load_case(case)
+    assert len(res.at(0.16)) == accounting(case, "0.16")["inDomain"]
+    with pytest.raises(PycolloidError, match=r"0\.2/lagrangian/colloidCloud: missing, but .* counts \d+ particles"):
+        res.at(0.2)
+
+
+def test_a_controlDict_that_is_not_utf8_is_a_message(tmp_path: Path) -> None:
+    case = write_case(scene(), tmp_path / "case")
+    control = case / "system" / "controlDict"
+    control.write_bytes(control.read_bytes().replace(b"application", b"applicati\xe9n"))
+    proc = cli("run", str(case), "--no-progress")
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 1 and "Traceback" not in err
+    assert f"{control}: not a text file in UTF-8 (byte 0xe9" in err
+
+
+@pytest.mark.solver
+def test_the_solver_refuses_a_negative_diameter_in_a_particle_field(solver: Path, tmp_path: Path) -> None:
+    data = {**SCENE, "particles": {"rho_p": 1050.0, "positions": [[1e-4, 1e-4, 5e-5], [3e-4, 1e-4, 5e-5]],
+                                   "diameters": 1e-6}}
+    case = write_case(Scene.from_dict(data), tmp_path / "case")
+    d = case / "0" / "lagrangian" / CLOUD_NAME / "d"
+    values = foamfile.read_lagrangian_field(d)
+    assert values.tolist() == [1e-6, 1e-6]
+    foamfile.write_lagrangian_field(d, np.array([1e-6, -2e-6]), foam_class="scalarField")
+    with pytest.raises(PycolloidError, match=r"particle 1 of 2 has diameter -1.99+e-06 in .*0/lagrangian/colloidCloud/d.*need a finite diameter > 0"):
+        run_case(case, progress=False)
+
+
+@pytest.mark.solver
+def test_divergence_is_named_with_the_courant_number(solver: Path, tmp_path: Path) -> None:
+    toml = (Path(__file__).resolve().parents[1] / "cases" / "default" / "scene.toml").read_text()
+    toml = toml.replace("nu = 9e-07", "nu = 1e-3").replace("end_time = 0.3", "end_time = 0.02")
+    path = tmp_path / "scene.toml"
+    path.write_text(toml)
+    with pytest.warns(UserWarning, match=r"fluid.nu = 0.001: outside the plausible range .* dynamic viscosity"):
+        case = new_case(path, tmp_path / "case")
+    with pytest.raises(PycolloidError) as error:
+        run_case(case, progress=False)
+    text = str(error.value)
+    assert text.startswith("the solver diverged in the step to t = ")
+    courant = float(text.split("Courant number was ")[1].split()[0])
+    assert courant > 1000  # 0.01 m/s through 50 um cells at dt = 2e-4 s with nu 1000x too large
+    assert "reduce run.dt" in text and "#3 " not in text  # the stack trace stays in the log
+
+
+@pytest.mark.solver
+def test_injected_particles_never_start_inside_a_wall(solver: Path, tmp_path: Path) -> None:
+    """Diameters of sd 10 um around 1 um (diameter_variance 1e-10 m^2) in a 200 um gap: a draw whose
+    surface would cross a wall is drawn again, so every particle starts with h > 0."""
+    toml = (Path(__file__).resolve().parents[1] / "cases" / "default" / "scene.toml").read_text()
+    assert "diameter_mean = 1e-06\n" in toml
+    toml = toml.replace("diameter_mean = 1e-06\n", "diameter_mean = 1e-06\ndiameter_variance = 1e-10\n")
+    toml = toml.replace("end_time = 0.3", "end_time = 0.01").replace("write_interval = 0.03", "write_interval = 0.01")
+    path = tmp_path / "scene.toml"
+    path.write_text(toml)
+    case = new_case(path, tmp_path / "case")
+    run_case(case, progress=False)
+    last = load_case(case)[-1]
+    injected = last.origId >= 3  # the three listed particles are ids 0..2
+    assert injected.sum() > 15
+    radius, y = last.d[injected] / 2, last.positions[injected, 1]
+    assert radius.max() > 5e-6  # big draws happened: they would reach into a wall near it
+    gap = 2e-4
+    clearance = np.minimum(y - radius, gap - y - radius)
+    assert clearance.min() > 0, f"{(clearance <= 0).sum()} particles overlap a wall"
+    assert (last.h[injected] > 0).all()  # the solver's own separation agrees

@@ -15,7 +15,8 @@ import math
 import os
 import shutil
 import tempfile
-from collections.abc import Mapping
+import warnings
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -80,11 +81,25 @@ class _PatchView:
 # --------------------------------------------------------------------------
 
 
-def new_case(scene_path: str | Path, case_dir: str | Path, force: bool = False) -> Path:
-    """`pycolloid new SCENE.toml CASE_DIR`: validate the scene, write the case, keep a copy of the scene in it."""
+def new_case(scene_path: str | Path, case_dir: str | Path, force: bool = False,
+             warn: Callable[[str], None] | None = None) -> Path:
+    """`pycolloid new SCENE.toml CASE_DIR`: validate the scene, write the case, keep a copy of the scene in it.
+
+    ``warn`` receives each of the scene's warnings (likely unit slips, keys no model reads).
+    """
     scene_path = Path(scene_path)
     scene = Scene.from_toml(scene_path)
+    for text in scene.warnings:
+        (warn or _warn)(text)
     return _write(scene, Path(case_dir), force, {"scene.toml": scene_path.read_bytes()})
+
+
+def _warn(text: str) -> None:
+    warnings.warn(text, SceneWarning, stacklevel=3)
+
+
+class SceneWarning(UserWarning):
+    """A scene value that is valid but likely a mistake."""
 
 
 def write_case(scene: Scene, case_dir: str | Path, force: bool = False) -> Path:
