@@ -205,6 +205,7 @@ def test_a_bad_scene_ends_in_a_message(tmp_path: Path, text: bytes | str, fragme
         assert result.exit_code == 1, output
         assert not case.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["scene.toml"]
         lines = [line for line in output.splitlines() if line.startswith(("error:", "  "))]
+        assert "accepted: " in output or "not valid TOML" in output, output  # what would do
     else:
         assert result.exit_code == 0 and case.is_dir(), output
         lines = [line for line in output.splitlines() if line.startswith("warning:")]
