@@ -440,6 +440,22 @@ class _Stopper:
                 self.proc.wait()
 
 
+def _end_group(pgid: int) -> None:
+    """Terminate what is left of the solver's process group (ranks whose mpirun died), then kill it."""
+    for signum in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(pgid, signum)
+        except (ProcessLookupError, PermissionError):
+            return  # nothing left
+        deadline = _time.monotonic() + 2.0
+        while _time.monotonic() < deadline:
+            try:
+                os.killpg(pgid, 0)
+            except (ProcessLookupError, PermissionError):
+                return
+            _time.sleep(0.05)
+
+
 _PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
@@ -501,6 +517,8 @@ def _stream_solver(args: list[str], case_dir: Path, log: TextIO, progress: Solve
                 if line.startswith("Time = "):
                     log.flush()
             rc = proc.wait()
+            if rc != 0:
+                _end_group(proc.pid)  # mpirun killed: its ranks must not live on as orphans
         except BaseException:
             stopper.kill()
             raise

@@ -160,6 +160,9 @@ def test_a_run_ending_between_write_times_writes_its_end_time(solver: Path, tmp_
     assert acc["injected"] == result.counts["injected"]
     again = run_case(case, resume=True, progress=False)
     assert not again.ran
+    with pytest.raises(PycolloidError, match="finished") as refused:  # nothing to resume: only --force helps
+        run_case(case, progress=False)
+    assert "--force" in str(refused.value) and "--resume" not in str(refused.value)
 
 
 # --------------------------------------------------------------------------
@@ -393,3 +396,23 @@ def test_injected_particles_never_start_inside_a_wall(solver: Path, tmp_path: Pa
     clearance = np.minimum(y - radius, gap - y - radius)
     assert clearance.min() > 0, f"{(clearance <= 0).sum()} particles overlap a wall"
     assert (last.h[injected] > 0).all()  # the solver's own separation agrees
+
+
+@pytest.mark.solver
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGKILL])
+def test_a_signal_to_mpirun_ends_the_ranks_and_is_reported(solver: Path, tmp_path: Path, signum: int) -> None:
+    case = write_case(scene(end_time=200.0, write_interval=0.2), tmp_path / "case")
+    proc = cli("run", str(case), "--np", "2", "--no-progress")
+    _wait_for_write(case, 2, proc)
+    mpirun = [pid for pid in _solver_processes(case)
+              if Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")[0].endswith(b"mpirun")]
+    assert len(mpirun) == 1
+    os.kill(mpirun[0], signum)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 1 and "Traceback" not in err and "failed" in err
+    assert _gone_within(case, 5.0) < 5.0
+    # ... and the case resumes (from its latest complete time) to one more write
+    latest = case_state(case).latest
+    _set_entry(case / "system" / "controlDict", "endTime", repr(round(latest + 0.2, 9)))
+    result = run_case(case, np=2, resume=True, progress=False)
+    assert result.finished and result.start_time <= latest
