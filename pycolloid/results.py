@@ -278,11 +278,13 @@ def time_dirs(folder: str | os.PathLike[str]) -> dict[float, str]:
 #: The file `pycolloid new` writes into every case: `--force` deletes nothing in a folder without it.
 CASE_MARKER = ".pycolloid-case"
 
-#: Top-level names of a case that pycolloid or the OpenFOAM tools it runs write (besides time folders).
-_CASE_ENTRIES = re.compile(
-    r"^(system|constant|scene\.toml|processor\d+|postProcessing|VTK|plots|dynamicCode|damaged|log\..+|"
-    + re.escape(CASE_MARKER) + r"|\.pycolloid-run\.lock)$"
-)
+#: Top-level names of a case that pycolloid or the OpenFOAM tools it runs write (besides time folders):
+#: the case, its logs and outputs, and the records of verify, study and bench runs.
+_CASE_ENTRIES = re.compile("^(" + "|".join((
+    r"system", r"constant", r"scene\.toml", re.escape(CASE_MARKER), r"\.pycolloid-run\.lock", r"log\..+",
+    r"processor\d+", r"postProcessing", r"dynamicCode", r"damaged", r"VTK", r"plots",
+    r"verify-[a-z-]+\.json", r"study_run\.json", r"callgrind\..+",
+)) + r")\Z")
 
 
 def marker_text(version: str, source: str) -> str:

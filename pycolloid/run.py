@@ -11,12 +11,21 @@ SIGUSR1 to the solver or to ``mpirun``, which forwards it to every rank; the
 solver then finishes its time step, writes that time and ends normally
 (``Time::operator++`` reduces the stop flag over the ranks).  Nothing is
 deleted; a parallel run's written times are reconstructed.  A second Ctrl-C
-terminates the process group, a third kills it.  ``resume=True`` continues
-from the latest written time (``startFrom latestTime``).
+terminates the process group, a third kills it.  SIGTERM and SIGHUP do the
+same as Ctrl-C, and insist by themselves after TERM_GRACE.  Should pycolloid
+die without a handler running (SIGKILL), the kernel sends the solver or
+mpirun SIGTERM (``PR_SET_PDEATHSIG``); mpirun then ends its ranks.
+
+``resume=True`` continues from the latest complete written time
+(``startFrom latestTime``): a latest time with a file missing or unreadable,
+or a cloud that disagrees with its accounting, is moved to ``CASE/damaged/``
+first (:func:`time_problem` says what is wrong with it).  The solver writes
+its end time whatever the write schedule; a run that ends without it fails.
 
 A finished case (latest time >= endTime) or a stopped one is never run over
 without ``force=True``, which first removes every result time (times after
-``startTime``, ``processor*`` and ``postProcessing``).
+``startTime``, ``processor*`` and ``postProcessing``), and only of a case
+pycolloid wrote (``.pycolloid-case``).
 """
 
 from __future__ import annotations

@@ -96,6 +96,14 @@ def test_new_force_refuses_a_case_holding_a_user_file(tmp_path: Path) -> None:
     assert not (case / "0" / "stale").exists() and (case / CASE_MARKER).is_file()
 
 
+def test_new_force_replaces_a_case_with_pycolloids_own_outputs(tmp_path: Path) -> None:
+    case = write_case(scene(), tmp_path / "case")
+    for name in ("verify-scene.json", "study_run.json", "log.colloidalFoam", "0.1", "processor0", "VTK", "damaged"):
+        (case / name).mkdir() if "." not in name or name == "0.1" else (case / name).write_text("{}")
+    write_case(scene(), case, force=True)
+    assert sorted(os.listdir(case)) == sorted([CASE_MARKER, "0", "constant", "system"])
+
+
 def test_new_force_replaces_a_case_written_before_the_marker(tmp_path: Path) -> None:
     case = write_case(scene(), tmp_path / "case")
     (case / CASE_MARKER).unlink()  # an older pycolloid's case: its controlDict carries the banner
