@@ -598,19 +598,20 @@ def time_problem(case_dir: str | os.PathLike[str], t: float) -> str | None:
     state = case_state(case_dir)
     start = case_dir / state.root_times.get(state.start_time, "0")
     fields = sorted(e.name for e in os.scandir(start) if e.is_file()) if start.is_dir() else []
-    procs = [c for c in _time_copies(case_dir, state, t) if c.parent != case_dir]
+    ranks = []  # (particles, accounting's inDomain) of each processor's copy
     for copy in _time_copies(case_dir, state, t):
         problem, n, in_domain = _copy_problem(copy, t, fields)
         if problem:
             return problem
-        if copy.parent == case_dir and n is not None and n != in_domain:
+        if copy.parent != case_dir:
+            ranks.append((n, in_domain))
+        elif n is not None and n != in_domain:
             return (f"{copy / 'lagrangian' / CLOUD_NAME}: {n} particles, but the accounting of that time "
                     f"counts {in_domain} in the domain")
-    counts = [_copy_problem(c, t, fields) for c in procs]
-    if counts and all(n is not None for _, n, _ in counts):
-        total, in_domain = sum(n for _, n, _ in counts), counts[0][2]
+    if ranks and all(n is not None for n, _ in ranks):
+        total, in_domain = sum(n for n, _ in ranks if n is not None), ranks[0][1]
         if total != in_domain:
-            return (f"{procs[0].parent.parent}/processor*/{procs[0].name}: {total} particles on the ranks, "
+            return (f"{case_dir}/processor*/{state.proc_times[t]}: {total} particles on the ranks, "
                     f"but the accounting of that time counts {in_domain} in the domain")
     return None
 
