@@ -19,6 +19,7 @@ import pytest
 
 from pycolloid import foamenv, foamfile
 from pycolloid.casegen import CLOUD_NAME, CaseExistsError, new_case, render_case, time_name, write_case, writer
+from pycolloid.errors import PycolloidError
 from pycolloid.scene import Scene
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -335,15 +336,15 @@ def failing_cloud_writer(monkeypatch: pytest.MonkeyPatch) -> None:
 
 @pytest.mark.usefixtures("failing_cloud_writer")
 def test_failed_write_leaves_nothing(tmp_path: Path) -> None:
-    with pytest.raises(OSError, match="simulated"):
+    with pytest.raises(PycolloidError, match=r"simulated.*nothing was changed"):
         write_case(Scene.from_dict(SMALL), tmp_path / "case")
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.usefixtures("failing_cloud_writer")
-def test_failed_forced_write_keeps_the_old_case(tmp_path: Path) -> None:
+def test_failed_forced_write_keeps_the_old_case(tmp_path: Path, request: pytest.FixtureRequest) -> None:
     case = _old_case(tmp_path)
-    with pytest.raises(OSError, match="simulated"):
+    request.getfixturevalue("failing_cloud_writer")  # from here on, writing fails half-way
+    with pytest.raises(PycolloidError, match=r"simulated.*nothing was changed"):
         write_case(Scene.from_dict(SMALL), case, force=True)
     assert (case / "0" / "marker").read_text() == "old" and _leftovers(tmp_path) == []
 
