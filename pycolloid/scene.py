@@ -602,8 +602,10 @@ def _allowed_keys(top: _Section) -> frozenset[str]:
 #: OpenFOAM counts cells, faces and points in labels (int32 in this build)
 LABEL_MAX = 2**31 - 1
 #: Bytes per cell of a transient incompressible run (mesh addressing, U, p, phi, the matrices)
-#: and per particle (the particle, its fields and the cloud's lists), measured roughly on
-#: colloidalFoam's resident memory; the estimate only has to tell feasible from absurd.
+#: and per particle (the particle, its fields and the cloud's lists), rounded up from
+#: colloidalFoam's peak resident memory, serial: 71 MB at 8000 cells, 260 MB at 128,000 cells
+#: (1.6 kB per cell), +38 MB for 10^5 particles (380 B each).  The estimate only has to tell a
+#: feasible run from an absurd one.
 BYTES_PER_CELL = 2000
 BYTES_PER_PARTICLE = 600
 
