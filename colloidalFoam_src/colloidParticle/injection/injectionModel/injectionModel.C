@@ -312,7 +312,9 @@ Foam::label Foam::injectionModel::inject
                 << (fluxWeighted_ ? " (or rejected by the flux weighting)" : "")
                 << " after " << maxPositionRounds
                 << " draws; does the box overlap the mesh"
-                << (fluxWeighted_ ? ", and does the fluid move there?" : "?")
+                << (fluxWeighted_ ? ", does the fluid move there" : "")
+                << " and leave room for the particles' radii at the walls"
+                << " (diameterMean, diameterVariance)?"
                 << exit(FatalError);
         }
 
