@@ -222,3 +222,27 @@ def test_allow_silences_a_warning(tmp_path: Path, text: str, fragments: list[str
     result = CliRunner().invoke(main, ["new", str(scene), str(tmp_path / "case")])
     assert result.exit_code == 0, result.output
     assert fragments[0] not in result.output
+
+
+@pytest.mark.parametrize(("make", "fragment"), [
+    (lambda p: p.write_text(""), "holds no particles"),
+    (lambda p: p.write_text("# x y z d\n"), "holds no particles"),
+    (lambda p: p.mkdir(), "a folder, not a file"),
+    (lambda p: p.write_bytes(b"1e-4 1e-4 5e-5 1e-6 \xff\n"), "cannot read"),
+    (lambda p: p.write_text("1e-4 1e-4 5e-5\n"), "shape (1, 3)"),
+    (lambda p: p.write_text("1e-4 1e-4 5e-5 nan\n"), "particles.file[0].diameter"),
+], ids=["empty", "comments only", "a folder", "not UTF-8", "three columns", "NaN diameter"])
+def test_a_bad_particles_file_ends_in_a_message(tmp_path: Path, make, fragment: str) -> None:
+    cloud = tmp_path / "cloud.txt"
+    make(cloud)
+    text = DEFAULT.replace("[[particles.list]]", "[[unused]]")
+    text = set_key(text, "particles", "file", '"cloud.txt"')
+    text = "\n".join(line for line in text.split("\n") if not line.startswith("[[unused]]"))
+    text = re.sub(r"\nposition = .*|\ndiameter = .*|\nvelocity = .*", "", text)
+    scene = tmp_path / "scene.toml"
+    scene.write_text(text)
+    result = CliRunner().invoke(main, ["new", str(scene), str(tmp_path / "case")])
+    assert result.exit_code == 1 and "Traceback" not in result.output, result.output
+    assert str(scene) in result.output and "particles.file" in result.output and fragment in result.output, \
+        result.output
+    assert not (tmp_path / "case").exists()
