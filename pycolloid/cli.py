@@ -78,7 +78,7 @@ def doctor() -> None:
 @click.argument("case_dir", type=click.Path(path_type=Path), required=False)
 @click.option("--example", "example", metavar="NAME", default=None,
               help="Write the shipped scene NAME (see `pycolloid examples`); then give only CASE_DIR.")
-@click.option("--force", is_flag=True, help="Replace an existing case folder.")
+@click.option("--force", is_flag=True, help="Replace an existing case folder (only one pycolloid wrote).")
 @user_errors
 def new(scene: Path | None, case_dir: Path | None, example: str | None, force: bool) -> None:
     """Write the OpenFOAM case CASE_DIR from the TOML scene SCENE.
@@ -95,7 +95,8 @@ def new(scene: Path | None, case_dir: Path | None, example: str | None, force: b
         scene, case_dir = example_scene(example), scene
     elif scene is None or case_dir is None:
         raise click.UsageError("give SCENE and CASE_DIR (or --example NAME CASE_DIR)")
-    path = new_case(scene, case_dir, force=force)
+    path = new_case(scene, case_dir, force=force,
+                    warn=lambda text: click.secho(f"warning: {text}", fg="yellow", err=True))
     click.echo(f"wrote case {path}")
 
 
@@ -159,7 +160,9 @@ def run(case_dir: Path, n_procs: int, hostfile: Path | None, resume: bool, force
         no_progress: bool, quiet: bool) -> None:
     """Run colloidalFoam on CASE_DIR: mesh, decompose, solve, reconstruct (logs in CASE_DIR/log.*).
 
-    Ctrl-C stops the solver after it writes the current time; --resume continues.
+    Ctrl-C (or SIGTERM, SIGHUP) stops the solver after it writes the current time; --resume
+    continues, from the latest complete time (a damaged one is moved to CASE_DIR/damaged/).
+    --force deletes the results only of a case `pycolloid new` wrote.
     """
     from pycolloid.run import RunInterrupted, run_case
 
@@ -168,7 +171,7 @@ def run(case_dir: Path, n_procs: int, hostfile: Path | None, resume: bool, force
                           force=force, quiet=quiet, hostfile=hostfile)
     except RunInterrupted as stop:
         click.secho(str(stop), fg="yellow", err=True)
-        sys.exit(130)
+        sys.exit(128 + stop.signal)  # the shell's convention: 130 after Ctrl-C, 143 after SIGTERM
     if not quiet:
         click.echo(result.summary() if result.ran else f"{result.case_dir}: already finished; nothing to do")
 

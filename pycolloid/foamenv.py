@@ -85,10 +85,12 @@ def run_tool(
     case_dir = Path(case_dir)
     if not case_dir.is_dir():
         raise SolverError(f"case folder {case_dir} does not exist")
+    env = runtime_env()
+    env["PWD"] = str(case_dir.resolve())  # else OpenFOAM warns "PWD is not the cwd()" (the caller's PWD)
     proc = subprocess.run(
         args,
         cwd=case_dir,
-        env=runtime_env(),
+        env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,

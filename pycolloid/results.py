@@ -272,6 +272,55 @@ def time_dirs(folder: str | os.PathLike[str]) -> dict[float, str]:
     return dict(sorted(found.items()))
 
 
+# --------------------------------------------------------------------------
+# Which folders pycolloid wrote (what --force may delete)
+# --------------------------------------------------------------------------
+
+#: The file `pycolloid new` writes into every case: `--force` deletes nothing in a folder without it.
+CASE_MARKER = ".pycolloid-case"
+
+#: Top-level names of a case that pycolloid or the OpenFOAM tools it runs write (besides time folders):
+#: the case, its logs and outputs, and the records of verify, study and bench runs.
+_CASE_ENTRIES = re.compile("^(" + "|".join((
+    r"system", r"constant", r"scene\.toml", re.escape(CASE_MARKER), r"\.pycolloid-run\.lock", r"log\..+",
+    r"processor\d+", r"postProcessing", r"dynamicCode", r"damaged", r"VTK", r"plots",
+    r"verify-[a-z-]+\.json", r"study_run\.json", r"callgrind\..+",
+)) + r")\Z")
+
+
+def marker_text(version: str, source: str) -> str:
+    """What the case marker says (a reader who finds the file learns what it protects)."""
+    return (f"A case written by pycolloid {version} from scene {source}.\n"
+            "`pycolloid new --force` may replace this folder and `pycolloid run --force` may delete its\n"
+            "results; both refuse a folder without this file, or one holding files they did not write.\n")
+
+
+def written_by_pycolloid(case_dir: str | os.PathLike[str]) -> bool:
+    """True for a case folder pycolloid wrote: it holds the marker, or (a case written before
+    the marker existed) its system/controlDict opens with pycolloid's banner."""
+    case_dir = Path(case_dir)
+    if (case_dir / CASE_MARKER).is_file():
+        return True
+    try:
+        with (case_dir / "system" / "controlDict").open("rb") as f:
+            head = f.read(400)
+    except OSError:
+        return False
+    return b"Written by pycolloid" in head
+
+
+def foreign_entries(case_dir: str | os.PathLike[str]) -> list[str]:
+    """Top-level entries of a case folder that neither pycolloid nor OpenFOAM's tools write
+    (a user's own files), sorted."""
+    case_dir = Path(case_dir)
+    try:
+        names = os.listdir(case_dir)
+    except OSError:
+        return []
+    return sorted(n for n in names if not (_CASE_ENTRIES.match(n) or
+                                           (_TIME_NAME.match(n) and (case_dir / n).is_dir())))
+
+
 def processor_dirs(case_dir: str | os.PathLike[str]) -> list[tuple[int, Path]]:
     """``[(rank, CASE/processorN), ...]`` sorted by rank."""
     case_dir = Path(case_dir)
@@ -386,11 +435,29 @@ class CaseResults:
     def _read(self, t: float) -> Particles:
         name = self._names[t]
         if not self.is_decomposed(t):
-            return read_cloud(self.case_dir / name / "lagrangian" / self.cloud, t)
+            cloud = self.case_dir / name / "lagrangian" / self.cloud
+            if not cloud.is_dir():
+                self._check_empty(self.case_dir / name)
+            return read_cloud(cloud, t)
         folders = [(rank, folder / name / "lagrangian" / self.cloud) for rank, folder in self._procs]
         if any(d.is_dir() and _field_path(d, "positions") is None for _, d in folders):
             return self._read_without_positions(t, name, folders)
         return _concatenate([read_cloud(d, t) for _, d in folders], [r for r, _ in folders], t)
+
+    def _check_empty(self, time_dir: Path) -> None:
+        """A time with no cloud folder holds no particle, unless its accounting says otherwise
+        (a folder lost or removed): then reading it as empty would be wrong."""
+        book = time_dir / "uniform" / "lagrangian" / self.cloud / "particleAccounting"
+        if not book.is_file():
+            return
+        try:
+            _, d = foamfile.read_foam_file(book)
+            in_domain = int(d.get("inDomain", 0))
+        except (FoamFileError, OSError, TypeError, ValueError, UnicodeDecodeError):
+            return
+        if in_domain:
+            raise FoamFileError(f"{time_dir / 'lagrangian' / self.cloud}: missing, but {book} counts "
+                                f"{in_domain} particles in the domain at that time; the time folder is damaged")
 
     def _read_without_positions(self, t: float, name: str, folders: list[tuple[int, Path]]) -> Particles:
         """A decomposed time without 'positions' (decomposePar's output): the case folder's
