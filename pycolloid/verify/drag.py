@@ -176,7 +176,7 @@ def richardson(phi1: float, phi2: float, phi3: float, h1: float, h2: float, h3: 
 # --------------------------------------------------------------------------
 
 
-def _variant_settings(full: bool) -> dict[str, dict[str, object]]:
+def _variant_settings(full: bool) -> dict[str, dict[str, float]]:
     """Per coupling: simulated time and write interval."""
     # Fluid at rest (solveFluid auto skips the fluid): cheap on every mesh.  Two-way: the fluid solve on
     # 40^3 costs ~0.3 s per step; the quick variant runs 150 steps (the corrected error on 40^3 at
@@ -188,12 +188,12 @@ def _variant_settings(full: bool) -> dict[str, dict[str, object]]:
     return {"oneWay": one, "twoWay": two, "twoWayUncorrected": two}
 
 
-def _overrides(coupling: str, settings: dict[str, dict[str, object]]) -> dict[str, object]:
+def _overrides(coupling: str, settings: dict[str, dict[str, float]]) -> dict[str, object]:
     return {**COUPLINGS[coupling], "run.end_time": settings[coupling]["end_time"],
             "run.write_interval": settings[coupling]["write_interval"]}
 
 
-def _wall_scene(coupling: str, settings: dict[str, dict[str, object]]) -> dict[str, object]:
+def _wall_scene(coupling: str, settings: dict[str, dict[str, float]]) -> dict[str, object]:
     """A particle settling along -z beside the wall x = 0 of a closed square channel of fluid at rest.
 
     The channel's ends are walls too: an open periodic channel would let the particle's weight drive a mean

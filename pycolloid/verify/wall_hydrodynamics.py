@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 from matplotlib.figure import Figure as MplFigure
 
 from pycolloid import foamfile, physics
@@ -94,7 +95,7 @@ def solver_table(case: Path, x: np.ndarray) -> dict[str, np.ndarray]:
     return {"x": table[:, 0], "perp": table[:, 1], "par": table[:, 2], "shear": table[:, 3], "dperp": table[:, 4]}
 
 
-def _max_rel(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+def _max_rel(a: ArrayLike, b: ArrayLike) -> tuple[float, int]:
     """(max |a/b - 1|, index of it)."""
     rel = np.abs(np.asarray(a) / np.asarray(b) - 1)
     i = int(np.argmax(rel))
