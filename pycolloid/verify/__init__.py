@@ -13,6 +13,7 @@ Each experiment is a module with ``NAME``, ``TITLE``, ``SPEC`` and
 ``wall_hydrodynamics`` issue 10: λ⊥, λ∥, f* against h/a; settling, barometric
 ``leveque``            issue 9.4: Brownian deposition flux along a wall vs Lévêque
 ``studies``            issue 7: dt, mesh and cutoff against accuracy and cost
+``attachment``         attachment efficiency α against NaCl: simulated, continuum, Ruckenstein–Prieve
 =====================  ==========================================================
 
 The quick variant (default; the test suite's) shortens the runs, the full
@@ -54,6 +55,7 @@ EXPERIMENTS: dict[str, str] = {
     "wall_hydrodynamics": "pycolloid.verify.wall_hydrodynamics",
     "leveque": "pycolloid.verify.leveque",
     "studies": "pycolloid.verify.studies",
+    "attachment": "pycolloid.verify.attachment",
 }
 
 
