@@ -35,18 +35,21 @@ How rare events are made affordable without changing what is measured
   mirror to 1e-6.
 - *Frozen developed flow* (``fluid.profile = "poiseuille"``, ``frozen``):
   the steady one-way flow is written once and never solved.
-- *A large global step with near-wall sub-stepping.*  dt = 5 ms; within the
-  colloidal cutoff the solver cuts each step so that the drift moves a
-  particle at most a tenth of min(gap, Debye length) and each Brownian kick
-  is at most a tenth of the gap and changes the colloidal energy by at most
-  0.25 kT (docs/particleProperties.md, sub-stepping).  The barrier and the
-  secondary minimum are resolved on their own scale while the bulk takes the
-  large step.
+- *A large global step, sub-stepped near the barrier.*  Within the colloidal
+  cutoff the solver cuts each step so that the drift moves a particle at
+  most a tenth of min(gap, Debye length) and each Brownian kick is at most a
+  tenth of the gap and changes the colloidal energy by at most 0.25 kT
+  (docs/particleProperties.md, sub-stepping), but never below dt/1000
+  (maxSubSteps).  At the barrier top (h = 1.74 nm) that bound is about
+  2e-6 s, so the global step is dt = 1 ms <= 1000 × 2e-6 s: the barrier is
+  resolved on its own scale while the bulk of the layer takes the large
+  step.  At dt = 5 ms the floor binds at the barrier and it is crossed about
+  half as often (measured: docs/attachment.md).
 
 The unbiasedness of these accelerations is checked against a plain run at
 the favourable concentration: injection over the whole gap (both walls at
-once, no symmetry), dt = 1 ms, a tenth of the width; both walls' fluxes must
-agree within three combined standard errors.
+once, no symmetry), dt = 0.5 ms, a twentieth of the width; both walls'
+fluxes must agree within three combined standard errors.
 
 A steady state is checked, not assumed: the window starts after the longer
 of two transients, rounded up to a write: an absorbing wall's, 3.5
@@ -378,7 +381,7 @@ def _window(expected_rate: float, alpha: float, s: Settings) -> float:
 
 def plan(s: Settings) -> list[Point]:
     """Every (concentration, wall) point with its scene, theory and window."""
-    vary = {"colloidal.concentration": s.concentrations, "fluid.gravity": s.gravities}
+    vary: dict[str, list[Any]] = {"colloidal.concentration": list(s.concentrations), "fluid.gravity": s.gravities}
     planned = plan_study(s.scene_path, vary, s.fixed)
     favourable: dict[str, dict[str, float]] = {}
     points = []
@@ -486,7 +489,9 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     # The longest first (steps, weighted by the expected cost of a barrier): the cores stay busy to the end
     order = sorted((j for _, j in jobs.values()), key=lambda j: -float(j.scene["run"]["end_time"]) / float(
         j.scene["run"]["dt"]))
+    cases_started = time.perf_counter()
     runs = run_cases(order, workers, say, resume)
+    result.data["cases_wall_time"] = time.perf_counter() - cases_started
     for key, (p, j) in jobs.items():
         r = runs[j.name]
         p.wall_time = r.wall_time
@@ -538,15 +543,15 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
     _, gap, speed = dep._channel(scene)
     rows = [
         ["particles", f"d = {2 * dep.scene_radius(scene) * 1e6:g} µm, ρp = {scene.particles.rho_p:g} kg/m³"],
-        ["flow", f"frozen Poiseuille, mean {speed:g} m/s, gap {gap * 1e3:g} mm, "
-                 f"γ = {dep.poiseuille_wall_shear_rate(speed, gap):g} 1/s"],
-        ["supply layer", f"plane x = {inj.box_min[0] * 1e3:g} mm, centres y = {inj.box_min[1] * 1e6:g}–"
-                         f"{inj.box_max[1] * 1e6:g} µm, flux-weighted, {inj.rate:g} 1/s over W = {st.width * 1e3:g} mm: "
-                         f"n∞ = {dep.scene_n_inf(scene):.4g} 1/m³"],
+        ["flow", (f"frozen Poiseuille, mean {speed:g} m/s, gap {gap * 1e3:g} mm, "
+                  f"γ = {dep.poiseuille_wall_shear_rate(speed, gap):g} 1/s")],
+        ["supply layer", (f"plane x = {inj.box_min[0] * 1e3:g} mm, centres y = {inj.box_min[1] * 1e6:g}–"
+                          f"{inj.box_max[1] * 1e6:g} µm, flux-weighted, {inj.rate:g} 1/s over W = "
+                          f"{st.width * 1e3:g} mm: n∞ = {dep.scene_n_inf(scene):.4g} 1/m³")],
         ["compared stretch", f"x = {st.x_lo * 1e3:.3g}–{st.x_hi * 1e3:.3g} mm (middle 80 % downstream of the injection)"],
         ["time step", f"dt = {scene.run.dt:g} s, near-wall sub-stepping {'on' if scene.physics.sub_stepping else 'off'}"],
-        ["window", f"from t0 = {points[0].t0:g} s (>= {s.transient:g} L/(γ δ(L)) and the reflecting wall's fill time "
-                   f"to {s.fill_deficit:g}), writes every {s.write_interval:g} s"],
+        ["window", (f"from t0 = {points[0].t0:g} s (>= {s.transient:g} L/(γ δ(L)) and the reflecting wall's fill "
+                    f"time to {s.fill_deficit:g}), writes every {s.write_interval:g} s")],
     ]
     result.tables.append(Table("Design", ["quantity", "value"], rows))
     # The supply layer misses at most SUPPLY_SHARE_MAX of each wall's deposition; the mirror holds
@@ -569,7 +574,7 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
 def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict[str, Point]) -> None:
     barriers = {r.concentration: r for r in dep.barrier_table(points[0].scene, s.concentrations)}
     rows = []
-    data = []
+    data: list[dict[str, Any]] = []
     for c in s.concentrations:
         b = barriers[c]
         for wall in WALLS:
