@@ -48,13 +48,14 @@ How rare events are made affordable without changing what is measured
 
 The unbiasedness of these accelerations is checked against a plain run at
 the favourable concentration: injection over the whole gap (both walls at
-once, no symmetry), dt = 0.5 ms, a twentieth of the width; both walls'
-fluxes must agree within three combined standard errors.
+once, no symmetry), a twentieth of the width; both walls' fluxes must agree
+within three combined standard errors.  The step is checked where it
+matters, at a barrier: 5, 1 and 0.5 ms at 0.035 M (docs/attachment.md).
 
-A steady state is checked, not assumed: the window starts after the longer
-of two transients, rounded up to a write: an absorbing wall's, 3.5
-L/(γ δ(L)) (the Lévêque layer's transit over the wall), and a reflecting
-wall's (:func:`fill_time`: with a barrier the flux follows the
+A steady state is checked, not assumed: the window starts after the
+transient, rounded up to a write: an absorbing wall's, 3.5 L/(γ δ(L)) (the
+Lévêque layer's transit over the wall), and with a barrier a reflecting
+wall's if longer (:func:`fill_time`: with a barrier the flux follows the
 concentration in front of the wall, which the slow near-wall streamlines
 fill last).  The capture rates of the window's two halves must then agree
 within three standard errors; a point that fails is flagged in the table.
@@ -71,9 +72,9 @@ where these are larger; the standard error is at most 5 % where α >= 1e-2
 (full variant).  How far Ruckenstein–Prieve departs is reported.
 
 The quick variant (the test suite's) runs two concentrations (0.1 M and
-0.035 M, a 4.3 kT barrier) with a 10 s window and a short plain run; its
-tolerances are the same rule, 3 standard errors of its counts where larger
-than 10 %.
+0.035 M, a 4.3 kT barrier) on a quarter of the width (the same
+concentration) with a 20 s window and no plain run; its tolerances are the
+same rule, 3 standard errors of its counts where larger than 10 %.
 """
 
 from __future__ import annotations
@@ -173,8 +174,9 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
     if fav not in conc:
         raise PycolloidError(f"{path}: attachment.favourable = {fav:g}: not one of the swept concentrations "
                              f"{conc}; accepted: one of them")
+    fixed = dict(study.set) if full else {**study.set, **dict(quick.get("set", {}))}
     return Settings(
-        scene_path=study.scene, fixed=dict(study.set), concentrations=conc, gravities=grav, favourable=fav,
+        scene_path=study.scene, fixed=fixed, concentrations=conc, gravities=grav, favourable=fav,
         transient=float(table["transient"]), fill_deficit=float(table["fill_deficit"]),
         write_interval=float(quick["write_interval"] if not full else table["write_interval"]),
         target_error=float(table["target_error"]), target_error_low=float(table["target_error_low"]),
@@ -237,18 +239,26 @@ def fill_time(distance: float, D: float, shear: float, deficit: float) -> float:
     return (distance / (shear * math.sqrt(2 * D) * z)) ** (2.0 / 3.0)
 
 
+def has_barrier(scene: Scene) -> bool:
+    """The wall energy has a maximum above zero (barrier_table): the wall no longer absorbs every arrival."""
+    (row,) = dep.barrier_table(scene, [scene.colloidal.concentration])
+    return row.barrier_kT is not None and row.barrier_kT > 0
+
+
 def counting_start(scene: Scene, s: Settings) -> float:
-    """t0: the first write at or after both transient · L/(γ δ(L)) (L from the injection plane to the outlet:
-    the absorbing wall's transient) and the reflecting wall's fill_time at the end of the compared stretch."""
+    """t0: the first write at or after transient · L/(γ δ(L)) (L from the injection plane to the outlet: the
+    absorbing wall's transient) and, with a barrier, after the reflecting wall's fill_time at the end of the
+    compared stretch."""
     inlet = dep.scene_inlet(scene)
     length = scene.geometry.lengths[0] - inlet.x2
     a = dep.scene_radius(scene)
     D = physics.K_B * scene.colloidal.T / (6 * math.pi * scene.fluid.nu * scene.fluid.rho * a)
     _, gap, speed = dep._channel(scene)
     shear = dep.poiseuille_wall_shear_rate(speed, gap)
-    leveque = s.transient * length / (shear * float(dep.leveque_thickness(length, D, shear)))
-    reflecting = fill_time(stretch(scene).x_hi - inlet.x2, D, shear, s.fill_deficit)
-    return s.write_interval * math.ceil(max(leveque, reflecting) / s.write_interval - 1e-9)
+    need = s.transient * length / (shear * float(dep.leveque_thickness(length, D, shear)))
+    if has_barrier(scene):
+        need = max(need, fill_time(stretch(scene).x_hi - inlet.x2, D, shear, s.fill_deficit))
+    return s.write_interval * math.ceil(need / s.write_interval - 1e-9)
 
 
 # --------------------------------------------------------------------------
@@ -550,8 +560,9 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
                           f"{st.width * 1e3:g} mm: n∞ = {dep.scene_n_inf(scene):.4g} 1/m³")],
         ["compared stretch", f"x = {st.x_lo * 1e3:.3g}–{st.x_hi * 1e3:.3g} mm (middle 80 % downstream of the injection)"],
         ["time step", f"dt = {scene.run.dt:g} s, near-wall sub-stepping {'on' if scene.physics.sub_stepping else 'off'}"],
-        ["window", (f"from t0 = {points[0].t0:g} s (>= {s.transient:g} L/(γ δ(L)) and the reflecting wall's fill "
-                    f"time to {s.fill_deficit:g}), writes every {s.write_interval:g} s")],
+        ["window", (f"from t0 = {min(p.t0 for p in points):g} s (>= {s.transient:g} L/(γ δ(L))), with a barrier from "
+                    f"{max(p.t0 for p in points):g} s (>= the reflecting wall's fill time to {s.fill_deficit:g}); "
+                    f"writes every {s.write_interval:g} s")],
     ]
     result.tables.append(Table("Design", ["quantity", "value"], rows))
     # The supply layer misses at most SUPPLY_SHARE_MAX of each wall's deposition; the mirror holds
