@@ -542,6 +542,8 @@ def _alpha_of(p: Point, fav: dict[str, Point]) -> tuple[float, float]:
     f = fav[p.wall]
     if not (p.ok and f.ok and f.captures > 0):
         return math.nan, math.inf
+    if p is f:
+        return 1.0, 0.0  # by definition
     return p.flux / f.flux, math.sqrt(float(poisson_error(p.captures)) ** 2 + float(poisson_error(f.captures)) ** 2)
 
 
