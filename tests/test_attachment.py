@@ -1,0 +1,123 @@
+"""The attachment-efficiency experiment (pycolloid.verify.attachment, studies/attachment.toml).
+
+- the set-up read from the study file: the swept concentrations, both walls,
+  the windows (whole pairs of writes, long enough for the target error);
+- its theory: the mirror (top wall = bottom wall with gravity reversed), the
+  supply layer's missed share, α of the continuum solution falling through
+  the barrier, the plain run's scene (whole gap, same n∞, small dt);
+- the quick variant with the real solver: the favourable flux against the
+  continuum solution and α at a 4.3 kT barrier, with tolerances from the
+  counts (the larger of 10 % and three standard errors).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pycolloid.physics import deposition as dep
+from pycolloid.study import load_study
+from pycolloid.verify import attachment
+
+QUICK_BUDGET = 300.0  # s: the quick variant on the 2-core machine (its solver CPU time over two cores)
+
+
+@pytest.fixture(scope="module")
+def quick_points() -> list[attachment.Point]:
+    return attachment.plan(attachment.settings(full=False))
+
+
+def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
+    study = load_study(attachment.STUDY_FILE)
+    conc = study.vary["colloidal.concentration"]
+    assert len(conc) >= 6 and max(conc) == 0.1
+    s = attachment.settings(full=True)
+    points = attachment.plan(s)
+    assert {p.wall for p in points} == {"bottom", "top"}
+    fav = {p.wall: p.theory["continuum"] for p in points if p.concentration == s.favourable}
+    lowest = min(p.theory["continuum"] / fav[p.wall] for p in points)
+    assert 1e-3 <= lowest <= 1e-2  # down to where alpha ~ 1e-3
+    for p in points:
+        window = p.end - p.t0
+        assert window / (2 * s.write_interval) == pytest.approx(round(window / (2 * s.write_interval)))
+        assert p.t0 % s.write_interval == pytest.approx(0.0, abs=1e-9)
+        expected = p.theory["continuum"] * attachment.stretch(p.scene).area * window
+        alpha = p.theory["continuum"] / fav[p.wall]
+        if window < s.max_window:  # the window reaches the target error at the expected rate
+            target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
+            assert 1 / math.sqrt(expected) <= target * (1 + 1e-9)
+
+
+def test_the_top_wall_is_the_bottom_wall_with_gravity_reversed(quick_points: list[attachment.Point]) -> None:
+    bottom = next(p for p in quick_points if p.wall == "bottom" and p.concentration == 0.035)
+    top = next(p for p in quick_points if p.wall == "top" and p.concentration == 0.035)
+    assert attachment.mirror_error(bottom.scene) < 1e-6
+    # Gravity pulls towards the bottom wall: it collects more than the top one, by a few per cent
+    ratio = bottom.theory["continuum"] / top.theory["continuum"]
+    assert 1.005 < ratio < 1.1
+
+
+def test_the_supply_layer_misses_under_a_thousandth(quick_points: list[attachment.Point]) -> None:
+    for p in quick_points:
+        assert attachment.supply_share(p.scene) < 1e-3
+
+
+def test_the_plain_run_has_the_same_concentration_over_the_whole_gap() -> None:
+    s = attachment.settings(full=True)
+    fav = next(p for p in attachment.plan(s) if p.wall == "bottom" and p.concentration == s.favourable)
+    plain = attachment.plain_point(s, fav)
+    assert dep.scene_n_inf(plain.scene) == pytest.approx(dep.scene_n_inf(fav.scene), rel=1e-9)
+    inj = plain.scene.injection
+    assert inj is not None and inj.box_max[1] > 0.99 * plain.scene.geometry.lengths[1] - 1e-6
+    assert plain.scene.run.dt == pytest.approx(float(s.plain["dt"])) and plain.scene.run.dt <= fav.scene.run.dt
+    assert plain.scene.geometry.lengths[2] == pytest.approx(float(s.plain["width"]))
+    assert plain.t0 == fav.t0 and plain.end - plain.t0 >= float(s.plain["window"])
+
+
+def test_continuum_alpha_falls_with_the_barrier() -> None:
+    s = attachment.settings(full=True)
+    scene = attachment.plan(attachment.settings(full=False))[0].scene
+    c = np.array(sorted(s.concentrations))
+    curve = attachment.theory_curve(scene, c)
+    a = curve["continuum"]
+    assert np.all(np.diff(a) >= -1e-6)  # monotone in the concentration
+    assert a[-1] == pytest.approx(1.0)
+    # A barrier of B kT: alpha ~ e^(-B) for large B (the slope of ln alpha against the barrier is about -1)
+    barriers = [r.barrier_kT for r in dep.barrier_table(scene, c[:2])]
+    assert barriers[0] is not None and barriers[1] is not None
+    slope = (math.log(a[1]) - math.log(a[0])) / (barriers[1] - barriers[0])
+    assert -1.2 < slope < -0.7
+    # Ruckenstein-Prieve within a factor of 1.5 of the continuum solution everywhere
+    assert np.all(np.abs(np.log(curve["ruckenstein_prieve"] / a)) < math.log(1.5))
+
+
+@pytest.mark.solver
+def test_quick_variant(solver: Path, tmp_path: Path) -> None:
+    started = time.perf_counter()
+    result = attachment.run(tmp_path, full=False)
+    wall = time.perf_counter() - started
+    for c in result.checks:
+        print(("PASS " if c.passed else "FAIL ") + f"{c.name}: {c.measured} ({c.tolerance}) {c.detail}")
+    print(f"quick variant: {wall:.0f} s")
+    assert result.passed, [c.name for c in result.failures() if c.required]
+    points = {(d["concentration"], d["wall"]): d for d in result.data["points"]}
+    for side in attachment.WALLS:
+        fav, low = points[(0.1, side)], points[(0.035, side)]
+        # The favourable flux is the continuum one within 3 standard errors of its count (+3 % for the model)
+        sigma = 1 / math.sqrt(fav["captures"])
+        assert abs(fav["flux"] / fav["theory"]["continuum"] - 1) <= 3 * sigma + 0.03
+        # The barrier lowers the flux: alpha well below 1, and the continuum's within max(10 %, 3 sigma)
+        assert low["alpha"] < 0.7
+        assert abs(low["alpha"] / low["alpha_continuum"] - 1) <= max(0.1, 3 * low["alpha_error"])
+        # No particle of the supply layer reaches the other wall
+        assert fav["other_wall"] == 0 and low["other_wall"] == 0
+    assert (tmp_path / "figures" / "attachment.png").is_file()
+    # The budget holds on an otherwise idle machine: the solver's CPU time shared by two cores, plus the analysis
+    # (the wall time on a machine shared with other work runs longer, and is printed)
+    cpu = result.data["solver_time"]["cpu"]
+    analysis = wall - result.data["cases_wall_time"]
+    assert cpu / 2 + max(analysis, 0.0) < QUICK_BUDGET
