@@ -562,9 +562,7 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
                           f"{st.width * 1e3:g} mm: n∞ = {dep.scene_n_inf(scene):.4g} 1/m³")],
         ["compared stretch", f"x = {st.x_lo * 1e3:.3g}–{st.x_hi * 1e3:.3g} mm (middle 80 % downstream of the injection)"],
         ["time step", f"dt = {scene.run.dt:g} s, near-wall sub-stepping {'on' if scene.physics.sub_stepping else 'off'}"],
-        ["window", (f"from t0 = {min(p.t0 for p in points):g} s (>= {s.transient:g} L/(γ δ(L))), with a barrier from "
-                    f"{max(p.t0 for p in points):g} s (>= the reflecting wall's fill time to {s.fill_deficit:g}); "
-                    f"writes every {s.write_interval:g} s")],
+        ["window", _window_text(s, points)],
     ]
     result.tables.append(Table("Design", ["quantity", "value"], rows))
     # The supply layer misses at most SUPPLY_SHARE_MAX of each wall's deposition; the mirror holds
@@ -582,6 +580,16 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
     m = mirror_error(points[0].scene)
     result.check("mirror symmetry: top wall of a top layer = bottom wall with gravity reversed (continuum)",
                  m <= MIRROR_TOLERANCE, f"{m:.2g}", f"<= {MIRROR_TOLERANCE:g} relative")
+
+
+def _window_text(s: Settings, points: list[Point]) -> str:
+    free = [p.t0 for p in points if not has_barrier(p.scene)]
+    barred = [p.t0 for p in points if has_barrier(p.scene)]
+    text = f"from t0 = {min(free):g} s (>= {s.transient:g} L/(γ δ(L)))" if free else ""
+    if barred:
+        text += ("; with a barrier " if text else "from t0 = ") + (
+            f"{max(barred):g} s (>= the reflecting wall's fill time to {s.fill_deficit:g})")
+    return text + f"; writes every {s.write_interval:g} s"
 
 
 def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict[str, Point]) -> None:
