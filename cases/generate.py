@@ -353,6 +353,59 @@ def deposition() -> Case:
 
 
 # --------------------------------------------------------------------------
+# The deposition scene at experimental time scales: 50 minutes, all physics on
+# --------------------------------------------------------------------------
+
+LONG_DT, LONG_STEADY_DT, LONG_END, LONG_WRITE = 0.01, 1e-3, 3000.0, 150.0  # [s]
+
+
+def deposition_long() -> Case:
+    from pycolloid import supply
+
+    scene = channel_base(0.5e-6)
+    L, H, W = CHANNEL
+    d = 0.5e-6
+    clear = d / 2 + 0.1e-6
+    box_y = (clear, H - clear)
+    layer = supply.supply_layer(gap=H, length=L, mean_velocity=INLET_SPEED, diameter=d, nu=NU, rho=RHO_WATER,
+                                T=298.15, box_y=box_y)
+    scene["description"] = ("The deposition scene for 50 minutes (Unni & Yang's experiment): d = 0.5 um, 60,000 "
+                            "particles/s, Gregory + LSA at 0.1 M, Brownian motion and Brenner wall hydrodynamics")
+    scene["mesh"]["#"] = ("The deposition scene's mesh: 100 um along x, 25 um across the gap (finer meshes across the "
+                          "gap make\nthe PISO solve of this entry flow diverge at any step tried, 2e-4 .. 1e-2 s).")
+    scene["fluid"]["#"] = (f"The deposition scene's flow rate, fully developed from the inlet on (plane Poiseuille, mean "
+                           f"{INLET_SPEED} m/s,\nwall shear rate {layer.shear_rate:.4g} 1/s). Solved until steady at "
+                           f"steady_dt (PISO at the run's dt diverges here),\nthen frozen (solveFluid auto).")
+    scene["fluid"]["profile"] = "poiseuille"
+    scene["fluid"]["steady_dt"] = Note(LONG_STEADY_DT, "s")
+    scene["injection"] = {
+        "#": (f"The inflow of the real concentration n = rate/(U G W) = {60000.0 / (INLET_SPEED * H * W):.3g} /m^3 "
+              f"on the plane x = 10 um, flux-weighted;\nonly the supply layer is tracked: surfaces within "
+              f"b = {layer.thickness * 1e6:.3g} um = {layer.thickness / layer.delta_end:.3g} delta(L) of a wall "
+              f"(delta(L) = {layer.delta_end * 1e6:.3g} um, D = {layer.diffusivity:.3g} m^2/s),\n"
+              f"{layer.fraction:.4g} of the inflow ({60000.0 * layer.fraction:.4g} particles/s); the deposition "
+              f"from beyond the layer is {layer.leak:.2g} (pycolloid.supply)."),
+        "model": "poisson", "start": 0.0, "end": LONG_END,
+        "box_min": [1e-5, clear, 0.0], "box_max": [1e-5, H - clear, W],
+        "rate": Note(60000.0, "particles per second over the whole gap"), "diameter_mean": d,
+        "flux_weighted": True, "supply_layer": "auto"}
+    scene["physics"] = {"#": ("Brownian motion and Brenner's hindered mobilities on; two-way coupling kept (its source "
+                              "is measured\nand reported; the fluid is solved again if it grows); no collisions "
+                              "(at 1e13 /m^3 a particle meets another\nonce in ~1e3 s, its residence is ~10 s)."),
+                        "coupling": "twoWay", "brownian": True, "wall_hydrodynamics": "Brenner",
+                        "brownian_bridge": True}
+    merge(scene, colloidal("Gregory", "LSA", 0.1))
+    scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (SPEC 3.4), so particles that reach the wall deposit:\n"
+                               "the favourable conditions of Unni & Yang (2005), where theta(t) is close to linear.")
+    scene["run"] = {"#": ("dt = 10 ms: the near-wall sub-steps resolve the DLVO range, Brownian kicks and the "
+                          "hindered mobilities;\ntheta(t) per wall is written every step (postProcessing/.../"
+                          "deposition.dat); resume with pycolloid run --resume."),
+                    "dt": LONG_DT, "end_time": LONG_END, "write_control": "runTime",
+                    "write_interval": Note(LONG_WRITE, "s"), "write_format": "binary"}
+    return Case("deposition_long", "The deposition scene at experimental time scales (50 minutes).", _order(scene))
+
+
+# --------------------------------------------------------------------------
 # Issue 9.4: deposition of Brownian particles against the Leveque solution
 # --------------------------------------------------------------------------
 
@@ -489,7 +542,7 @@ def all_cases() -> list[Case]:
     cases += [drag(label, d, n) for label, d in DRAG_DIAMETERS.items() for n in DRAG_MESHES]
     cases += [capture(v, e, c) for v in VDW for e in EDL for c in (0.1, 0.01, 0.001)]
     cases += [microchannel(n) for n in MICRO_CASES]
-    cases += [deposition(), leveque(), default()]
+    cases += [deposition(), deposition_long(), leveque(), default()]
     return cases
 
 

@@ -17,7 +17,7 @@ import difflib
 import json
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -26,6 +26,7 @@ import tomllib
 from scipy.spatial import cKDTree
 
 from pycolloid.errors import SceneError
+from pycolloid.supply import layer_factor, supply_layer
 
 __all__ = [
     "CHANNEL_PATCH_NAMES",
@@ -158,6 +159,8 @@ class Fluid:
     #: developed plane Poiseuille profile with mean |inlet_velocity|, inside and on the inlet
     profile: str = "uniform"
     frozen: bool = False  # never solve the fluid: the flow stays as written (solveFluid false)
+    #: Time step while the flow is solved until steady (steadyFlow deltaT) [s]; None: the run's dt
+    steady_dt: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -190,6 +193,10 @@ class Injection:
     diameter_mean: float
     diameter_variance: float
     flux_weighted: bool = False  # position density proportional to the fluid speed (fluxWeighted)
+    #: Supply layer (supplyLayer): only surfaces within this of a wall are injected [m]; None: the whole box
+    supply_layer: float | None = None
+    supply_fraction: float = 1.0  # the layer's share of the box's (flux-weighted) particles (supplyFraction)
+    supply_leak: float = 0.0  # share of the deposition from beyond the layer (pycolloid.supply)
 
 
 @dataclass(frozen=True)
@@ -212,6 +219,7 @@ class Physics:
     wall_hydrodynamics_cutoff: float = 100.0  # corrections for h/a below this
     hydrophobic: str = "none"  # hydrophobic force model (SPEC 9)
     particle_particle: bool = False  # colloidal forces between particles too (SPEC 3.3, 9)
+    brownian_bridge: bool = False  # Brownian-bridge capture test per near-wall sub-step (brownian bridge)
 
     @property
     def colloidal_on(self) -> bool:
@@ -545,6 +553,7 @@ def _build_scene(problems: _Problems, data: Any) -> Scene | None:
     run = _run(_sub(top, "run", RUN_KEYS))
     parallel = _parallel(_sub(top, "parallel", PARALLEL_KEYS, optional=True), mesh)
     _check_injection_time(problems, injection, run)
+    injection = _supply_layer(problems, top, injection, geometry, fluid, colloidal)
     parts = (geometry, mesh, fluid, particles, walls, physics, colloidal, run, parallel, seed, description)
     if problems.items or any(p is None for p in parts):
         return None
@@ -626,7 +635,7 @@ def _mesh(sec: _Section | None) -> Mesh | None:
     return Mesh(cells, grading)  # type: ignore[arg-type]
 
 
-FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity", "profile", "frozen")
+FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity", "profile", "frozen", "steady_dt")
 
 
 def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
@@ -640,11 +649,16 @@ def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
     inlet = _inlet_velocity(sec, geometry)
     profile = sec.choice("profile", FLOW_PROFILES, "uniform")
     frozen = sec.boolean("frozen", False)
+    steady_dt = sec.number("steady_dt", None, POSITIVE, "s")
     if None in (nu, rho, gravity, initial, profile, frozen) or inlet is False:
         return None
     if profile == "poiseuille" and not _poiseuille_ok(sec, geometry, inlet):
         return None
-    return Fluid(nu, rho, gravity, inlet, initial, profile, frozen)  # type: ignore[arg-type]
+    if frozen and steady_dt is not None:
+        sec.problems.add(sec.key("steady_dt"), steady_dt, "a frozen flow is never solved",
+                         "no steady_dt, or frozen = false (solved until steady, then frozen)")
+        return None
+    return Fluid(nu, rho, gravity, inlet, initial, profile, frozen, steady_dt)  # type: ignore[arg-type]
 
 
 def _poiseuille_ok(sec: _Section, geometry: Geometry | None, inlet: Vec3 | None) -> bool:
@@ -716,7 +730,8 @@ def _walls(sec: _Section | None) -> Walls | None:
 
 
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
-                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle")
+                "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle",
+                "brownian_bridge")
 
 
 def _physics(sec: _Section | None) -> Physics | None:
@@ -735,6 +750,7 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.number("wall_hydrodynamics_cutoff", 100.0, POSITIVE, "h/a"),
         sec.choice("hydrophobic", HYDROPHOBIC_MODELS, "none"),
         sec.boolean("particle_particle", False),
+        sec.boolean("brownian_bridge", False),
     )
     if None in values:
         return None
@@ -743,6 +759,10 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.problems.add(sec.key("particle_particle"), True,
                          'not with van_der_waals = "Czarnecki" (a sphere-half-space form with no sphere-sphere one)',
                          'van_der_waals = "none" | "Gregory" | "SchenkelKitchener", or particle_particle = false')
+        return None
+    if physics.brownian_bridge and not (physics.brownian and physics.adsorption):
+        sec.problems.add(sec.key("brownian_bridge"), True, "tests Brownian paths for a crossing of the adsorption gap",
+                         "brownian = true and adsorption = true, or brownian_bridge = false")
         return None
     if physics.particle_particle and not physics.colloidal_on:
         sec.problems.add(sec.key("particle_particle"), True, "no colloidal force model is on",
@@ -1185,7 +1205,10 @@ def _no_overlap_ok(problems: _Problems, cloud: _Cloud) -> bool:
 # --------------------------------------------------------------------------
 
 INJECTION_KEYS = ("model", "start", "end", "box_min", "box_max", "count_mean", "count_variance", "rate",
-                  "velocity_mean", "velocity_variance", "diameter_mean", "diameter_variance", "flux_weighted")
+                  "velocity_mean", "velocity_variance", "diameter_mean", "diameter_variance", "flux_weighted",
+                  "supply_layer")
+SUPPLY_LAYER_ACCEPTED = ('"auto" (sized for a deposition leak of 1e-4), or a thickness > 0 [m] below half the gap, '
+                         'with model = "poisson", flux_weighted = true, in a channel')
 
 
 def _injection(sec: _Section | None, geometry: Geometry | None) -> Injection | None | bool:
@@ -1249,6 +1272,42 @@ def _clear_region(geometry: Geometry, radius: float) -> tuple[np.ndarray, np.nda
         else:
             lo[patch.axis] += radius
     return lo, hi
+
+
+def _supply_layer(problems: _Problems, top: _Section, injection: Injection | None | bool,
+                  geometry: Geometry | None, fluid: Fluid | None, colloidal: Colloidal | None) -> Injection | None | bool:
+    """injection.supply_layer: the layer's thickness, its share of the inflow and its leak (pycolloid.supply)."""
+    data = top.data.get("injection")
+    if not isinstance(injection, Injection) or not isinstance(data, Mapping) or "supply_layer" not in data:
+        return injection
+    key, value = "injection.supply_layer", data["supply_layer"]
+    auto = value == "auto"
+    needs = []
+    if not (auto or (_is_number(value) and math.isfinite(value) and value > 0)):
+        needs.append("must be \"auto\" or a thickness > 0")
+    if injection.model != "poisson":
+        needs.append(f'needs model = "poisson" (not "{injection.model}")')
+    if not injection.flux_weighted:
+        needs.append("needs flux_weighted = true (the inflow of a uniform concentration)")
+    if geometry is not None and geometry.kind != "channel":
+        needs.append(f'needs geometry.kind = "channel" (not "{geometry.kind}")')
+    if geometry is not None and _is_number(value) and value >= geometry.lengths[1] / 2:
+        needs.append(f"not below half the gap ({_g(geometry.lengths[1] / 2)} m)")
+    if needs:
+        problems.add(key, value, "; ".join(needs), SUPPLY_LAYER_ACCEPTED)
+        return False
+    if geometry is None or fluid is None or colloidal is None or fluid.inlet_velocity is None:
+        return injection
+    layer = supply_layer(gap=geometry.lengths[1], length=float(geometry.upper[0] - injection.box_min[0]),
+                         mean_velocity=float(np.linalg.norm(fluid.inlet_velocity)), diameter=injection.diameter_mean,
+                         nu=fluid.nu, rho=fluid.rho, T=colloidal.T,
+                         box_y=(injection.box_min[1] - geometry.lower[1], injection.box_max[1] - geometry.lower[1]),
+                         thickness=None if auto else float(value))
+    if layer.leak > 1e-3:
+        problems.add(key, value, f"the deposition from beyond the layer would be {layer.leak:.3g} (> 0.1 %): "
+                     f"delta(L) = {_g(layer.delta_end)} m", f'"auto", or a thickness >= {_g(layer_factor(1e-3) * layer.delta_end)} m')
+        return False
+    return replace(injection, supply_layer=layer.thickness, supply_fraction=layer.fraction, supply_leak=layer.leak)
 
 
 def _check_injection_time(problems: _Problems, injection: Injection | None | bool, run: Run | None) -> None:

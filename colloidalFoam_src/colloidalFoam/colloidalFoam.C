@@ -12,7 +12,10 @@ Description
 
     The fluid solve is skipped when it cannot change the flow: a fluid at
     rest with one-way coupling (`solveFluid auto`, the default), or on
-    request (`solveFluid false`).
+    request (`solveFluid false`).  With `solveFluid auto` a moving fluid
+    under boundary conditions that do not change in time is solved until it
+    is steady and then frozen, and solved again only while a two-way
+    momentum source is large enough to change it (steadyFlow.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -20,6 +23,7 @@ Description
 #include "pisoControl.H"
 #include "colloidCloud.H"
 #include "moveCpu.H"
+#include "steadyFlow.H"
 
 int main(int argc, char *argv[])
 {
@@ -44,6 +48,24 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // The flow the particles see changed in the previous step (the first
+    // step builds its interpolation in any case)
+    bool flowChanged = true;
+
+    // While the flow is solved until steady its time step may be shorter
+    // (steadyFlow deltaT); the run's step is controlDict's
+    const scalar runDeltaT = runTime.controlDict().get<scalar>("deltaT");
+    if (freezeWhenSteady && solveFluid)
+    {
+        const scalar solving = steady.solvingDeltaT(runDeltaT);
+        if (solving < runDeltaT)
+        {
+            runTime.setDeltaT(solving, false);
+            Info<< "Time step " << solving << " s while the fluid is solved,"
+                << " then " << runDeltaT << " s" << nl << endl;
+        }
+    }
+
     while (runTime.loop())
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
@@ -60,15 +82,48 @@ int main(int argc, char *argv[])
         // over the ranks, are what `pycolloid bench` reads
         const scalar moveCpu = summedCpuSeconds
         (
-            [&]() { cloud.move(U, g.value(), solveFluid); }
+            [&]() { cloud.move(U, g.value(), flowChanged); }
         );
+        flowChanged = solveFluid;
 
         if (solveFluid)
         {
             #include "UEqn.H"
+
+            if
+            (
+                freezeWhenSteady
+             && steady.steady(mesh, U)
+             && !(
+                    cloud.coupling().twoWay()
+                 && steady.sourceChangesFlow(cloud.momentumSource(), p)
+                 )
+            )
+            {
+                steady.report(Info, runTime);
+                solveFluid = false;
+                runTime.setDeltaT(runDeltaT, false);
+            }
+        }
+        else if
+        (
+            freezeWhenSteady
+         && cloud.coupling().twoWay()
+         && steady.sourceChangesFlow(cloud.momentumSource(), p)
+        )
+        {
+            Info<< "Fluid solved again from the next step: the two-way"
+                << " momentum source exceeds " << steady.coupling()
+                << " of max|grad p|" << nl << endl;
+            solveFluid = true;
+            runTime.setDeltaT(steady.solvingDeltaT(runDeltaT), false);
         }
 
         runTime.write();
+        if (runTime.writeTime() && freezeWhenSteady && cloud.coupling().twoWay())
+        {
+            steady.reportSource(Info, runTime);
+        }
 
         cloud.report();
         printMoveCpu(moveCpu);

@@ -1,12 +1,18 @@
-// Whether to solve the fluid each time step (issue 7 item 5).
+// Whether to solve the fluid each time step.
 //
 // `solveFluid` in constant/particleProperties: true, false, or auto (the
 // default).  auto skips the solve when the fluid is at rest and nothing can
 // set it moving: one-way coupling, U zero everywhere, p uniform, and only
 // boundary conditions that keep a fluid at rest at rest (a time-varying
-// condition such as uniformFixedValue counts as "may move").
+// condition such as uniformFixedValue counts as "may move").  A moving
+// fluid whose boundary conditions do not change in time is solved until it
+// is steady (steadyFlow.H), then frozen; with two-way coupling it is solved
+// again whenever the particles' momentum source is large enough to change
+// it.  freezeWhenSteady says whether that applies.
 
 bool solveFluid = true;
+bool freezeWhenSteady = false;
+steadyFlow steady(cloud.particleProperties());
 {
     const dictionary& props = cloud.particleProperties();
     const word choice(props.getOrDefault<word>("solveFluid", "auto"));
@@ -66,6 +72,52 @@ bool solveFluid = true;
         atRest = atRest && pMax <= pMin;
 
         solveFluid = !returnReduce(atRest, andOp<bool>());
+
+        // Boundary conditions that do not change in time: a steady flow
+        // stays steady under them
+        static const wordHashSet steadyTypes
+        ({
+            "fixedValue", "noSlip", "slip", "zeroGradient", "cyclic",
+            "processor", "processorCyclic", "empty", "symmetry",
+            "symmetryPlane", "wedge", "calculated", "fixedGradient",
+            "fixedFluxPressure", "inletOutlet"
+        });
+        std::string changing;
+        forAll(U.boundaryField(), patchi)
+        {
+            const word& type = U.boundaryField()[patchi].type();
+            if (changing.empty() && !steadyTypes.found(type))
+            {
+                changing = "U " + type + " on " + mesh.boundary()[patchi].name();
+            }
+        }
+        forAll(p.boundaryField(), patchi)
+        {
+            const word& type = p.boundaryField()[patchi].type();
+            if (changing.empty() && !steadyTypes.found(type))
+            {
+                changing = "p " + type + " on " + mesh.boundary()[patchi].name();
+            }
+        }
+
+        if (solveFluid && changing.empty())
+        {
+            freezeWhenSteady = true;
+            Info<< "Fluid solved until steady, then frozen (solveFluid auto): ";
+            steady.describe(Info);
+            if (cloud.coupling().twoWay())
+            {
+                Info<< "; solved again while the two-way source exceeds "
+                    << steady.coupling() << " of max|grad p|";
+            }
+            Info<< nl << endl;
+        }
+        else if (solveFluid)
+        {
+            Info<< "Fluid solved every step (solveFluid auto): the boundary"
+                << " condition " << changing << " may change in time" << nl
+                << endl;
+        }
     }
     else
     {

@@ -308,6 +308,13 @@ public:
                 return adsorption_ && h <= H0_*a;
             }
 
+            //- The separation below which a particle of radius a is
+            //  adsorbed (-1 without adsorption)
+            scalar adsorptionGap(const scalar a) const
+            {
+                return adsorption_ ? H0_*a : scalar(-1);
+            }
+
         // Accounting
 
             void countExited() { accounting_.countExited(); }

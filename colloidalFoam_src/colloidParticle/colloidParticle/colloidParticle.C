@@ -347,6 +347,41 @@ Foam::scalar Foam::colloidParticle::subStepFraction
 }
 
 
+bool Foam::colloidParticle::bridgeCaptures
+(
+    const colloidCloud& cloud,
+    const wallState& wall,
+    const scalar h0,
+    const scalar dt
+) const
+{
+    const scalar hA = cloud.adsorptionGap(radius());
+    if (wall.patch < 0 || hA < 0 || !(dt > 0))
+    {
+        return false;
+    }
+    const scalar x0 = h0 - hA;
+    const scalar x1 = h_ - hA;
+    if (!(x0 > 0) || !(x1 > 0))
+    {
+        return false;
+    }
+    // D_perp = k_B T/(zeta lambdaPerp) at the start of the sub-step
+    const scalar Dperp =
+        cloud.brownian().kT()
+       /(mass(cloud.rhop())*stokesDc(cloud)*wall.lambda.perp);
+    const scalar exponent = x0*x1/(Dperp*dt);
+    if (exponent > 40)
+    {
+        // exp(-40) = 4e-18: no draw (most sub-steps)
+        return false;
+    }
+    // Its own stream: the kicks' draws are unchanged by the test
+    Random rnd(cloud.particleRandom(origProc(), origId(), -1 - subStep_));
+    return rnd.sample01<scalar>() < std::exp(-exponent);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 bool Foam::colloidParticle::move
@@ -459,11 +494,19 @@ bool Foam::colloidParticle::move
         const vector Uc =
             td.UInterp().interpolate(coordinates(), currentTetIndices());
 
+        const scalar hStart = h_;
+        const wallState wallStart = wall;
+
         U_ -= Ub_;
         const updateResult update =
             updateVelocity(cloud, Uc, td.g(), dt, trackTime);
         U_ += Ub_;
         wall = update.wall;
+
+        const bool bridged =
+            brownian
+         && cloud.brownian().bridge()
+         && bridgeCaptures(cloud, wallStart, hStart, dt);
         maxFraction = update.maxFraction;
 
         const bool contact = touches && remaining <= 0;
@@ -476,7 +519,7 @@ bool Foam::colloidParticle::move
             endKick();
         }
 
-        if (cloud.adsorbs(h_, radius()))
+        if (bridged || cloud.adsorbs(h_, radius()))
         {
             // SPEC 8: immobilised in the primary minimum, kept in the cloud
             adsorbed_ = 1;

@@ -171,6 +171,19 @@ class colloidParticle
         //- End the kick's sub-step: U_ keeps what remains of the kick
         inline void endKick();
 
+        //- Brownian bridge at an absorbing wall: a path that diffused from
+        //  gap h0 to h1 over dt crossed the adsorption gap hA between its
+        //  ends with probability exp(-(h0 - hA)(h1 - hA)/(D_perp dt))
+        //  (the first passage of a Brownian bridge, e.g. Gobet 2000); true
+        //  when a draw says it did
+        bool bridgeCaptures
+        (
+            const colloidCloud& cloud,
+            const wallState& wall,
+            const scalar h0,
+            const scalar dt
+        ) const;
+
         //- Longest sub-step [fraction of trackTime] from the wall state,
         //  normal speed |un| and normal drag coefficient Dn [1/s] (issue 7
         //  item 2): the normal displacement at most subStepLength*min(h,

@@ -10,7 +10,8 @@ Foam::brownianMotion::brownianMotion
 )
 :
     active_(dict.getOrDefault<bool>("active", false)),
-    kT_(kBoltzmann*dict.getOrDefault<scalar>("T", Tdefault))
+    kT_(kBoltzmann*dict.getOrDefault<scalar>("T", Tdefault)),
+    bridge_(dict.getOrDefault<bool>("bridge", false))
 {
     if (!(kT_ > 0) || !std::isfinite(kT_))
     {

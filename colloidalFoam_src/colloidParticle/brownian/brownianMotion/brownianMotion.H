@@ -55,6 +55,10 @@ class brownianMotion
         //- Thermal energy k_B T [J]
         const scalar kT_;
 
+        //- Brownian-bridge capture at an absorbing wall (`bridge`,
+        //  default false; colloidParticle::bridgeCaptures)
+        const bool bridge_;
+
 
 public:
 
@@ -75,6 +79,10 @@ public:
 
         //- Thermal energy k_B T [J]
         scalar kT() const { return kT_; }
+
+        //- Test each near-wall sub-step for a wall contact between its
+        //  ends (the Brownian bridge)
+        bool bridge() const { return active_ && bridge_; }
 
         //- Random force [N] over a sub-step dt for drag zeta [kg/s]: normal
         //  to the wall (unit n, zero vector if none) zeta lambdaPerp,

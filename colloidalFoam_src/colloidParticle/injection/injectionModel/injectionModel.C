@@ -63,6 +63,8 @@ Foam::injectionModel::injectionModel
     diameterMean_(0),
     diameterVariance_(0),
     fluxWeighted_(false),
+    supplyLayer_(0),
+    supplyFraction_(1),
     boxCells_(),
     boxCellsFound_(false)
 {
@@ -81,6 +83,13 @@ Foam::injectionModel::injectionModel
     diameterVariance_ = dict.get<scalar>("diameterVariance");
     fluxWeighted_ = dict.getOrDefault<bool>("fluxWeighted", false);
 
+    if (dict.found("supplyLayer") && dict.get<word>("model") != "poisson")
+    {
+        FatalIOErrorInFunction(dict)
+            << "injection supplyLayer " << dict.get<scalar>("supplyLayer")
+            << " in " << dict.name() << ": only with model poisson (model "
+            << dict.get<word>("model") << ")" << exit(FatalIOError);
+    }
     if (end_ < start_)
     {
         refuse(dict, "end", end_, "end >= start");
@@ -205,6 +214,58 @@ const Foam::labelList& Foam::injectionModel::boxCells
 }
 
 
+void Foam::injectionModel::readSupplyLayer(const dictionary& dict)
+{
+    supplyLayer_ = dict.getOrDefault<scalar>("supplyLayer", 0);
+    if (!dict.found("supplyLayer"))
+    {
+        if (dict.found("supplyFraction"))
+        {
+            refuse
+            (
+                dict, "supplyFraction", dict.get<scalar>("supplyFraction"),
+                "a supplyLayer too (or no supplyFraction)"
+            );
+        }
+        return;
+    }
+    if (!(supplyLayer_ > 0))
+    {
+        refuse(dict, "supplyLayer", supplyLayer_, "> 0 [m]");
+    }
+    supplyFraction_ = dict.get<scalar>("supplyFraction");
+    if (!(supplyFraction_ > 0 && supplyFraction_ <= 1))
+    {
+        refuse(dict, "supplyFraction", supplyFraction_, "0 < f <= 1");
+    }
+    Info<< "Injection: supply layer " << supplyLayer_ << " m from the walls,"
+        << " " << supplyFraction_ << " of the box's particles";
+    if (dict.found("supplyLeak"))
+    {
+        Info<< "; share of the deposition from beyond it "
+            << dict.get<scalar>("supplyLeak");
+    }
+    Info<< endl;
+}
+
+
+bool Foam::injectionModel::inSupplyLayer
+(
+    const colloidCloud& cloud,
+    const point& x,
+    const label celli,
+    const scalar d
+) const
+{
+    if (supplyLayer_ <= 0)
+    {
+        return true;
+    }
+    // Centre within a radius plus the layer of a wall face
+    return cloud.walls().nearest(x, celli, 0.5*d + supplyLayer_).found;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::injectionModel::inject
@@ -311,6 +372,7 @@ Foam::label Foam::injectionModel::inject
             if
             (
                 cells[i] >= 0
+             && inSupplyLayer(cloud, x[i], cells[i], d[i])
              && (
                     !fluxWeighted_
                  || accept < mag(speed->interpolate(x[i], cells[i]))

@@ -23,6 +23,16 @@ Description
                      uniform concentration carries, n |U| (a uniform box
                      gives n proportional to 1/|U| downstream)
 
+    Supply layer (optional, poisson only): with `supplyLayer b` (> 0 [m])
+    only positions whose surface lies within b of a wall (gap h <= b, the
+    nearest wall face of any processor) are kept, and the rate is the
+    scene's times `supplyFraction` f (0 < f <= 1), the share of the box's
+    particles that fall in the layer (with fluxWeighted, its share of the
+    flux; pycolloid computes it).  The particles injected are then those of
+    the full box that land in the layer, at the same concentration: the
+    particles beyond it, which cannot reach a wall before they leave, are
+    not tracked.
+
     Every processor draws the same numbers (the generator is seeded without
     the processor number) and only the processor whose cell holds a point
     adds the particle, so a parallel run injects the particles of the
@@ -76,6 +86,11 @@ protected:
         //- Position density proportional to the fluid speed (default false)
         bool fluxWeighted_;
 
+        //- Supply layer: surfaces within supplyLayer_ of a wall (0: off),
+        //  and the share of the box's particles in it
+        scalar supplyLayer_;
+        scalar supplyFraction_;
+
         //- The cells that meet the box (found at the first flux-weighted
         //  injection; the mesh does not change)
         mutable labelList boxCells_;
@@ -94,6 +109,20 @@ protected:
 
         //- The cells of mesh whose bounding box meets the injection box
         const labelList& boxCells(const polyMesh& mesh) const;
+
+        //- Read supplyLayer and supplyFraction (poisson only: a model
+        //  calls it to accept them)
+        void readSupplyLayer(const dictionary& dict);
+
+        //- True when a sphere of diameter d at x in celli is in the supply
+        //  layer (always without one)
+        bool inSupplyLayer
+        (
+            const colloidCloud& cloud,
+            const point& x,
+            const label celli,
+            const scalar d
+        ) const;
 
 
 public:

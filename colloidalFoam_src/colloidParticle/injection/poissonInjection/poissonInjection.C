@@ -22,6 +22,7 @@ Foam::injectionModels::poisson::poisson(const dictionary& dict)
             << "injection rate " << rate_ << " in " << dict.name()
             << ": need >= 0" << exit(FatalIOError);
     }
+    readSupplyLayer(dict);
 }
 
 
@@ -33,5 +34,8 @@ Foam::label Foam::injectionModels::poisson::count
 ) const
 {
     const scalar overlap = min(t0 + dt, end_) - max(t0, start_);
-    return overlap > 0 ? samplePoisson(rate_*overlap, rnd) : 0;
+    // Supply layer: the box's particles that land in the layer, a thinned
+    // Poisson process of rate rate*supplyFraction
+    return
+        overlap > 0 ? samplePoisson(rate_*supplyFraction_*overlap, rnd) : 0;
 }
