@@ -1,0 +1,147 @@
+"""The accelerations of the long deposition scene: steady flow frozen, supply layer, bad input.
+
+Real solver runs on small channels (a few seconds each).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from pycolloid import foamfile
+from pycolloid.casegen import write_case
+from pycolloid.errors import SceneError
+from pycolloid.foamenv import run_tool
+from pycolloid.scene import Scene
+from pycolloid.supply import leak_share, poiseuille_flux_below, supply_layer
+
+CLOUD = "colloidCloud"
+GAP, LENGTH, WIDTH, SPEED = 0.3e-3, 2e-3, 0.1e-3, 0.02
+
+
+def channel(**overrides: Any) -> dict[str, Any]:
+    scene: dict[str, Any] = {
+        "geometry": {"kind": "channel", "lengths": [LENGTH, GAP, WIDTH]},
+        "mesh": {"cells": [20, 12, 2]},
+        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0], "inlet_velocity": SPEED},
+        "particles": {"rho_p": 1050.0},
+        "run": {"dt": 1e-3, "end_time": 0.1, "write_control": "runTime", "write_interval": 0.1},
+    }
+    for section, values in overrides.items():
+        scene.setdefault(section, {}).update(values)
+    return scene
+
+
+def run(scene: dict[str, Any], case: Path, props_extra: str = "") -> str:
+    write_case(Scene.from_dict(scene), case)
+    if props_extra:
+        path = case / "constant" / "particleProperties"
+        path.write_text(path.read_text() + "\n" + props_extra + "\n")
+    run_tool(["blockMesh"], case, "blockMesh")
+    return run_tool(["colloidalFoam"], case, "colloidalFoam").stdout
+
+
+@pytest.mark.solver
+def test_fluid_is_frozen_once_steady(solver: Path, tmp_path: Path) -> None:
+    """A plug inflow develops, is found steady, frozen; the frozen flow is the developed one."""
+    log = run(channel(), tmp_path / "c")
+    assert "Fluid solved until steady, then frozen (solveFluid auto)" in log
+    found = re.search(r"Fluid steady at t = (\S+) \(step (\d+)\)", log)
+    assert found, log[-2000:]
+    step = int(found.group(2))
+    assert 5 < step < 100  # the diffusion time G^2/nu = 0.1 s: steady to 1e-7 well within it
+    # Solved exactly up to the freeze, never after
+    assert log.count("Solving for Ux") == step
+    _, fields = foamfile.read_foam_file(tmp_path / "c" / "0.1" / "U")
+    U = np.asarray(fields["internalField"].values, dtype=float)
+    # Outlet column (last of 20 along x): developed Poiseuille, centre speed 1.5 U within the discretisation (~3 %)
+    centre = U.reshape(2, 12, 20, 3)[:, 5:7, -1, 0].mean()
+    assert centre == pytest.approx(1.5 * SPEED * 0.98, rel=0.03)
+
+
+@pytest.mark.solver
+def test_supply_layer_injects_the_layer_at_its_share_of_the_rate(solver: Path, tmp_path: Path) -> None:
+    """Only surfaces within b of a wall are injected, at rate * the layer's flux share, flux-weighted."""
+    a, b, rate, end = 0.25e-6, 15e-6, 6e5, 0.05
+    lo, hi = a + 0.1e-6, GAP - a - 0.1e-6
+    scene = channel(
+        fluid={"profile": "poiseuille", "frozen": True},
+        injection={"model": "poisson", "start": 0.0, "end": end, "box_min": [1e-4, lo, 0.0],
+                   "box_max": [1e-4, hi, WIDTH], "rate": rate, "diameter_mean": 2 * a, "flux_weighted": True,
+                   "supply_layer": b},
+        run={"end_time": end, "write_interval": end})
+    parsed = Scene.from_dict(scene)
+    assert parsed.injection is not None and parsed.injection.supply_layer == b
+    expected_fraction = supply_layer(gap=GAP, length=LENGTH - 1e-4, mean_velocity=SPEED, diameter=2 * a, nu=9e-7,
+                                     rho=1000.0, T=298.15, box_y=(lo, hi), thickness=b).fraction
+    assert parsed.injection.supply_fraction == pytest.approx(expected_fraction, rel=1e-12)
+    log = run(scene, tmp_path / "s")
+    assert "Injection: supply layer" in log
+    injected = int(re.findall(r"injected (\d+)", log)[-1])
+    mean = rate * expected_fraction * end
+    assert abs(injected - mean) < 4 * math.sqrt(mean)  # Poisson
+    y = foamfile.read_positions(tmp_path / "s" / f"{end:g}" / "lagrangian" / CLOUD / "positions").points[:, 1]
+    gap_to_wall = np.minimum(y, GAP - y) - a
+    assert len(y) > 300 and gap_to_wall.max() <= b * (1 + 1e-9)
+    # Flux-weighted: the mean height above contact of u(y)-distributed centres in [a, a + b]
+    s = np.linspace(a, a + b, 2001)
+    u = s * (GAP - s)
+    expect = float(np.sum((s - a) * u) / np.sum(u))
+    assert gap_to_wall.mean() == pytest.approx(expect, abs=4 * gap_to_wall.std() / math.sqrt(len(y)))
+
+
+def test_leak_share_falls_with_the_layer() -> None:
+    """The capture probability of Leveque's problem: the whole inflow deposits nothing beyond it."""
+    assert leak_share(0.0) == pytest.approx(1.0)
+    assert leak_share(2.0) == pytest.approx(2.35e-5, rel=0.02)
+    assert poiseuille_flux_below(GAP, GAP) == 1.0 and poiseuille_flux_below(GAP / 2, GAP) == 0.5
+
+
+@pytest.mark.parametrize(("section", "values", "needle"), [
+    ("injection", {"supply_layer": -1e-6}, 'must be "auto" or a thickness > 0'),
+    ("injection", {"supply_layer": "thin"}, 'must be "auto" or a thickness > 0'),
+    ("injection", {"supply_layer": 2e-4}, "not below half the gap"),
+    ("injection", {"supply_layer": 1e-7}, "deposition from beyond the layer would be"),
+    ("injection", {"supply_layer": "auto", "flux_weighted": False}, "needs flux_weighted = true"),
+    ("fluid", {"frozen": True, "steady_dt": 1e-3}, "a frozen flow is never solved"),
+    ("physics", {"brownian_bridge": True}, "brownian = true and adsorption = true"),
+])
+def test_bad_input_is_refused(section: str, values: dict[str, Any], needle: str, tmp_path: Path) -> None:
+    scene = channel(injection={"model": "poisson", "start": 0.0, "end": 0.1, "box_min": [1e-4, 3.5e-7, 0.0],
+                               "box_max": [1e-4, GAP - 3.5e-7, WIDTH], "rate": 1e4, "diameter_mean": 5e-7,
+                               "flux_weighted": True})
+    scene.setdefault(section, {}).update(values)
+    path = tmp_path / "scene.toml"
+    with pytest.raises(SceneError) as err:
+        Scene.from_dict(scene, source=str(path))
+    text = str(err.value)
+    key = f"{section}.{next(iter(values)) if section != 'injection' else 'supply_layer'}"
+    assert needle in text and str(path) in text and "accepted:" in text
+    assert key in text or section == "fluid"
+
+
+@pytest.mark.solver
+@pytest.mark.parametrize(("extra", "needle"), [
+    ("supplyFraction 1.5;", "injection supplyFraction 1.5"),
+    ("supplyFraction 0.5; supplyLayer 0;", "injection supplyLayer 0"),
+])
+def test_solver_refuses_bad_supply_layer(solver: Path, tmp_path: Path, extra: str, needle: str) -> None:
+    scene = channel(fluid={"profile": "poiseuille", "frozen": True},
+                    injection={"model": "poisson", "start": 0.0, "end": 0.1, "box_min": [1e-4, 3.5e-7, 0.0],
+                               "box_max": [1e-4, GAP - 3.5e-7, WIDTH], "rate": 1e4, "diameter_mean": 5e-7,
+                               "flux_weighted": True, "supply_layer": 1e-5})
+    case = tmp_path / "bad"
+    write_case(Scene.from_dict(scene), case)
+    props = case / "constant" / "particleProperties"
+    text = re.sub(r"supplyFraction[^\n]*\n", "", props.read_text())
+    text = re.sub(r"supplyLayer[^\n]*\n", "", text)
+    props.write_text(text.replace("fluxWeighted    true;", "fluxWeighted    true;\n    " + extra))
+    run_tool(["blockMesh"], case, "blockMesh")
+    with pytest.raises(Exception) as err:
+        run_tool(["colloidalFoam"], case, "colloidalFoam")
+    assert needle in str(err.value) and "particleProperties" in str(err.value)
