@@ -145,3 +145,44 @@ def test_solver_refuses_bad_supply_layer(solver: Path, tmp_path: Path, extra: st
     with pytest.raises(Exception) as err:
         run_tool(["colloidalFoam"], case, "colloidalFoam")
     assert needle in str(err.value) and "particleProperties" in str(err.value)
+
+
+def brownian_sink(dt: float, bridge: bool) -> dict[str, Any]:
+    """2025 spheres (d = 0.5 um) 0.5 um above an attracting, absorbing wall (0.1 M: no barrier), fluid at rest."""
+    a, side, height, n = 0.25e-6, 2e-4, 5e-5, 45
+    grid = (np.arange(n) + 0.5) * side / n
+    positions = [[float(x), float(y), a + 0.5e-6] for x in grid for y in grid]
+    return {
+        "geometry": {"kind": "box", "lengths": [side, side, height],
+                     "patches": {"xmin": "cyclic", "xmax": "cyclic", "ymin": "cyclic", "ymax": "cyclic"}},
+        "mesh": {"cells": [4, 4, 10]},
+        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0]},
+        "particles": {"rho_p": 1050.0, "positions": np.array(positions), "diameters": 2 * a},
+        "walls": {"e": 0.0, "mu": 1.0},
+        "physics": {"van_der_waals": "Gregory", "double_layer": "LSA", "adsorption": True, "H0": 0.002,
+                    "brownian": True, "wall_hydrodynamics": "Brenner", "brownian_bridge": bridge},
+        "colloidal": {"hamaker": 9.1e-21, "wavelength": 1e-7, "concentration": 0.1, "zeta_particle": -0.014,
+                      "zeta_wall": -0.018, "cutoff": 10.0, "force_limit": 1e-9},
+        "run": {"dt": dt, "end_time": 1.0, "write_control": "runTime", "write_interval": 1.0},
+    }
+
+
+def adsorbed_share(case: Path, log: str) -> tuple[float, int]:
+    captured = int(re.findall(r"adsorbed (\d+)", log)[-1])
+    total = int(re.findall(r"particles (\d+)", log)[-1])
+    return captured / total, total
+
+
+@pytest.mark.solver
+def test_large_step_deposition_matches_a_small_step_reference(solver: Path, tmp_path: Path) -> None:
+    """dt = 10 ms with the near-wall sub-steps and the bridge test captures what dt = 1 ms does."""
+    shares = {}
+    for name, dt, bridge in (("reference", 1e-3, True), ("large", 1e-2, True), ("large_no_bridge", 1e-2, False)):
+        log = run(brownian_sink(dt, bridge), tmp_path / name)
+        shares[name], n = adsorbed_share(tmp_path / name, log)
+    ref, large = shares["reference"], shares["large"]
+    sigma = math.sqrt(ref * (1 - ref) / n + large * (1 - large) / n)  # independent binomial counts
+    print(f"adsorbed shares {shares}, combined sigma {sigma:.3g}")
+    assert 0.1 < ref < 0.9
+    assert abs(large - ref) < 3 * sigma
+    assert abs(shares["large_no_bridge"] - ref) < 5 * sigma

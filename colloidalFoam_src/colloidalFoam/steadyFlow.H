@@ -18,10 +18,13 @@ Description
     not say the equations are satisfied (a stalled solver changes nothing).
 
     Two-way coupling: the particles' momentum source f (m/s^2, Eq. 4.2)
-    changes a steady flow by about |f|/|grad p| of its speed (both balance
-    the viscous term), so the flow stays frozen while
-    max|f| <= coupling max|grad p| (p kinematic); beyond that it is solved
-    again.  The largest ratio seen is reported at every write.
+    changes a steady flow by about |f|/|grad p| of its speed where it acts
+    over the flow's length scale (both balance the viscous term), so the
+    flow stays frozen while the volume mean of |f| over the domain is at
+    most `coupling` max|grad p| (p kinematic); beyond that it is solved
+    again.  (The largest cell value is no measure: a single particle's
+    Brownian kick gives its cell a large f that changes the flow only
+    around that particle.)  The largest ratio seen is reported at every write.
 
     While the flow is solved the time step may be shorter than the run's
     (`deltaT`): PISO with central differencing loses diagonal dominance at
@@ -210,7 +213,7 @@ public:
     }
 
 
-    //- Two-way coupling: the particles' source, max|f|/max|grad p| (p
+    //- Two-way coupling: the particles' source, mean|f|/max|grad p| (p
     //  kinematic); true when it is large enough to change the flow
     bool sourceChangesFlow
     (
@@ -223,8 +226,13 @@ public:
             drive_ = gMax(mag(fvc::grad(p))().primitiveField());
         }
         const scalar drive = drive_;
-        const scalar fMax = gMax(mag(f)().field());
-        const scalar ratio = drive > 0 ? fMax/drive : (fMax > 0 ? GREAT : 0);
+        // The volume mean of |f|: one particle's kick gives its cell a
+        // large f that changes the flow only within about that cell
+        const scalarField& V = f.mesh().V();
+        const scalar fMean =
+            gSum(mag(f.field())*V)/gSum(V);
+        const scalar ratio =
+            drive > 0 ? fMean/drive : (fMean > 0 ? GREAT : 0);
         largestSourceRatio_ = max(largestSourceRatio_, ratio);
         return ratio > coupling_;
     }
@@ -233,7 +241,7 @@ public:
     //- At a write: the largest source ratio since the last one
     void reportSource(Ostream& os, const Time& runTime)
     {
-        os  << "Two-way source: max|f|/max|grad p| <= "
+        os  << "Two-way source: mean|f|/max|grad p| <= "
             << largestSourceRatio_ << " up to t = " << runTime.timeName()
             << " (the flow is solved again above " << coupling_ << ")"
             << nl << endl;

@@ -290,12 +290,21 @@ Foam::scalar Foam::colloidParticle::subStepFraction
 
     scalar tau = trackTime;
 
-    // Displacement bound: a fraction of the gap and of the force's decay
-    // length, never below 0.1 nm (or minSeparation): no Zeno steps at
-    // contact
+    // Displacement bound: a fraction of the gap and of the force's length
+    // scale -- the larger of the models' decay length and the force's own
+    // |F/(dF/dh)| (h/2 for unretarded Van der Waals), so that the force
+    // changes by at most subStepLength of itself per sub-step where it
+    // decays slower than the double layer --, never below 0.1 nm (or
+    // minSeparation): no Zeno steps at contact
+    const scalar forceScale =
+        mag(wall.dFdh) > VSMALL ? mag(wall.F/wall.dFdh) : GREAT;
     const scalar length = max
     (
-        cloud.subStepLength()*min(max(h_, scalar(0)), forces.decayLength()),
+        cloud.subStepLength()*min
+        (
+            max(h_, scalar(0)),
+            max(forces.decayLength(), forceScale)
+        ),
         max(forces.minSeparation(), colloidalForces::defaultMinSeparation)
     );
     if (un*tau > length)

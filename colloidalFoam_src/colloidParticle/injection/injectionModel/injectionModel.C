@@ -3,6 +3,7 @@
 #include "ListOps.H"
 #include "volFields.H"
 #include "interpolationCellPoint.H"
+#include <algorithm>
 
 namespace Foam
 {
@@ -65,6 +66,11 @@ Foam::injectionModel::injectionModel
     fluxWeighted_(false),
     supplyLayer_(0),
     supplyFraction_(1),
+    layerBoxes_(),
+    layerProcs_(),
+    layerCells_(),
+    layerCumulative_(),
+    layerFound_(false),
     boxCells_(),
     boxCellsFound_(false)
 {
@@ -249,6 +255,110 @@ void Foam::injectionModel::readSupplyLayer(const dictionary& dict)
 }
 
 
+void Foam::injectionModel::findLayerRegion(const colloidCloud& cloud) const
+{
+    if (layerFound_)
+    {
+        return;
+    }
+    const polyMesh& mesh = cloud.pMesh();
+    const pointField& points = mesh.points();
+    const labelListList& cellPoints = mesh.cellPoints();
+    const boundBox box(boxMin_, boxMax_);
+    // The largest radius drawn in practice (5 standard deviations)
+    const scalar radius = 0.5*(diameterMean_ + 5*sqrt(diameterVariance_));
+
+    DynamicList<boundBox> boxes;
+    DynamicList<label> cells;
+    for (const label celli : boxCells(mesh))
+    {
+        boundBox bb(points, cellPoints[celli], false);
+        // A cell some of whose points may lie within the layer: its centre
+        // within the layer plus the cell's half diagonal of a wall
+        const scalar reach = supplyLayer_ + radius + 0.5*mag(bb.span());
+        if (!cloud.walls().nearest(bb.centre(), celli, reach).found)
+        {
+            continue;
+        }
+        bb.min() = max(bb.min(), box.min());
+        bb.max() = min(bb.max(), box.max());
+        if (bb.valid())
+        {
+            boxes.append(bb);
+            cells.append(celli);
+        }
+    }
+
+    // The same list on every processor, in processor order
+    List<List<boundBox>> allBoxes(Pstream::nProcs());
+    List<labelList> allCells(Pstream::nProcs());
+    allBoxes[Pstream::myProcNo()] = boxes;
+    allCells[Pstream::myProcNo()] = cells;
+    Pstream::gatherList(allBoxes);
+    Pstream::scatterList(allBoxes);
+    Pstream::gatherList(allCells);
+    Pstream::scatterList(allCells);
+
+    DynamicList<boundBox> gBoxes;
+    DynamicList<label> gProcs, gCells;
+    DynamicList<scalar> cumulative;
+    scalar sum = 0;
+    forAll(allBoxes, proci)
+    {
+        forAll(allBoxes[proci], k)
+        {
+            const boundBox& bb = allBoxes[proci][k];
+            scalar measure = 1;
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                if (boxMax_[i] > boxMin_[i])
+                {
+                    measure *= bb.max()[i] - bb.min()[i];
+                }
+            }
+            sum += measure;
+            gBoxes.append(bb);
+            gProcs.append(proci);
+            gCells.append(allCells[proci][k]);
+            cumulative.append(sum);
+        }
+    }
+    if (!(sum > 0))
+    {
+        FatalErrorInFunction
+            << "injection box " << boxMin_ << " " << boxMax_
+            << ": no part of it lies within supplyLayer " << supplyLayer_
+            << " of a wall" << exit(FatalError);
+    }
+    layerBoxes_.transfer(gBoxes);
+    layerProcs_.transfer(gProcs);
+    layerCells_.transfer(gCells);
+    layerCumulative_.transfer(cumulative);
+    layerCumulative_ /= sum;
+    layerFound_ = true;
+}
+
+
+Foam::label Foam::injectionModel::drawInLayer(Random& rnd, point& x) const
+{
+    const scalar u = rnd.sample01<scalar>();
+    const label k = min
+    (
+        label
+        (
+            std::upper_bound
+            (
+                layerCumulative_.cbegin(), layerCumulative_.cend(), u
+            )
+          - layerCumulative_.cbegin()
+        ),
+        layerCumulative_.size() - 1
+    );
+    x = rnd.position<vector>(layerBoxes_[k].min(), layerBoxes_[k].max());
+    return k;
+}
+
+
 bool Foam::injectionModel::inSupplyLayer
 (
     const colloidCloud& cloud,
@@ -319,7 +429,29 @@ Foam::label Foam::injectionModel::inject
         speed.reset(new speedInterpolation(Uf));
         const pointVectorField& Up = speed->pointValues();
         const labelListList& cellPoints = mesh.cellPoints();
-        for (const label celli : boxCells(mesh))
+        // With a supply layer the bound over its cells (all that are drawn)
+        if (supplyLayer_ > 0)
+        {
+            findLayerRegion(cloud);
+        }
+        labelList localLayerCells;
+        if (supplyLayer_ > 0)
+        {
+            DynamicList<label> mine;
+            forAll(layerCells_, k)
+            {
+                if (layerProcs_[k] == Pstream::myProcNo())
+                {
+                    mine.append(layerCells_[k]);
+                }
+            }
+            localLayerCells.transfer(mine);
+        }
+        for
+        (
+            const label celli
+          : (supplyLayer_ > 0 ? localLayerCells : boxCells(mesh))
+        )
         {
             speedMax = max(speedMax, mag(Uf[celli]));
             for (const label pointi : cellPoints[celli])
@@ -336,6 +468,11 @@ Foam::label Foam::injectionModel::inject
                 << " (|U| = 0 in every cell that meets it)"
                 << exit(FatalError);
         }
+    }
+
+    if (supplyLayer_ > 0)
+    {
+        findLayerRegion(cloud);
     }
 
     // Positions: every processor draws the same points (and, flux-weighted,
@@ -365,10 +502,32 @@ Foam::label Foam::injectionModel::inject
         forAll(todo, k)
         {
             const label i = todo[k];
-            x[i] = rnd.position<vector>(boxMin_, boxMax_);
+            label layerk = -1;
+            if (supplyLayer_ > 0)
+            {
+                layerk = drawInLayer(rnd, x[i]);
+            }
+            else
+            {
+                x[i] = rnd.position<vector>(boxMin_, boxMax_);
+            }
             const scalar accept =
                 fluxWeighted_ ? rnd.sample01<scalar>()*speedMax : 0;
-            cells[i] = mesh.findCell(x[i]);
+            if (layerk >= 0)
+            {
+                // Drawn in the part of the box in layer cell layerk: kept
+                // by its processor when the point lies in that cell (a
+                // point on a shared face counts for one cell only)
+                const label celli = layerCells_[layerk];
+                cells[i] =
+                    layerProcs_[layerk] == Pstream::myProcNo()
+                 && mesh.pointInCell(x[i], celli)
+                  ? celli : -1;
+            }
+            else
+            {
+                cells[i] = mesh.findCell(x[i]);
+            }
             if
             (
                 cells[i] >= 0

@@ -54,6 +54,8 @@ SourceFiles
 #include "Random.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "boundBox.H"
+#include "scalarField.H"
 
 namespace Foam
 {
@@ -91,6 +93,17 @@ protected:
         scalar supplyLayer_;
         scalar supplyFraction_;
 
+        //- Supply layer: the part of the box in each cell within reach of
+        //  the layer (all processors, in processor order), the processor
+        //  and local cell of each, and their cumulative measure (the
+        //  product of the box's non-zero extents): positions are drawn in
+        //  them, not in the whole box
+        mutable List<boundBox> layerBoxes_;
+        mutable labelList layerProcs_;
+        mutable labelList layerCells_;
+        mutable scalarField layerCumulative_;
+        mutable bool layerFound_;
+
         //- The cells that meet the box (found at the first flux-weighted
         //  injection; the mesh does not change)
         mutable labelList boxCells_;
@@ -113,6 +126,13 @@ protected:
         //- Read supplyLayer and supplyFraction (poisson only: a model
         //  calls it to accept them)
         void readSupplyLayer(const dictionary& dict);
+
+        //- Find layerBoxes_ etc. (once)
+        void findLayerRegion(const colloidCloud& cloud) const;
+
+        //- A uniform point of the layer region: its index k in
+        //  layerBoxes_ and the point
+        label drawInLayer(Random& rnd, point& x) const;
 
         //- True when a sphere of diameter d at x in celli is in the supply
         //  layer (always without one)
