@@ -148,7 +148,35 @@ def advise(scene: Scene) -> Advice:
         rec.append(f"mass loading {loading:.2g} < 1e-3: one-way coupling is enough")
     else:
         rec.append(f"mass loading {loading:.2g}: two-way coupling may matter")
+    rec.extend(acceleration_advice(scene))
     return advice
+
+
+#: The thesis's time step [s]: a run above it relies on the near-wall sub-steps.
+THESIS_DT = 1e-4
+
+
+def acceleration_advice(scene: Scene) -> list[str]:
+    """What the scene's accelerations do: steady flow frozen, supply layer, large steps (solver log lines too)."""
+    lines = []
+    fluid, inj, ph = scene.fluid, scene.injection, scene.physics
+    if fluid.frozen:
+        lines.append("fluid frozen as written (fluid.frozen): never solved")
+    elif fluid.inlet_velocity is not None or any(fluid.initial_velocity):
+        step = f" at steady_dt = {fluid.steady_dt:g} s" if fluid.steady_dt else ""
+        lines.append(f"fluid solved until steady{step}, then frozen (solveFluid auto: residuals < 1e-4, "
+                     "max|dU| < 1e-7 max|U| per step over 5 steps)"
+                     + ("; solved again while the two-way source exceeds 1e-3 of max|grad p|"
+                        if ph.coupling == "twoWay" else ""))
+    if inj is not None and inj.supply_layer is not None:
+        lines.append(f"supply layer: surfaces within {inj.supply_layer:.3g} m of a wall, "
+                     f"{inj.supply_fraction:.4g} of the inflow ({inj.rate * inj.supply_fraction:.4g} of "
+                     f"{inj.rate:.4g} particles/s); deposition from beyond it {inj.supply_leak:.2g}")
+    if scene.run.dt > THESIS_DT and ph.sub_stepping and ph.colloidal_on:
+        lines.append(f"dt = {scene.run.dt:g} s ({scene.run.dt / THESIS_DT:.3g} x the thesis's 1e-4 s): the near-wall "
+                     "sub-steps resolve the DLVO range, Brownian kicks and the hindered mobilities"
+                     + ("; Brownian-bridge capture test on" if ph.brownian_bridge else ""))
+    return lines
 
 
 def _mass_loading(scene: Scene) -> float:

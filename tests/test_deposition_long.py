@@ -186,3 +186,12 @@ def test_large_step_deposition_matches_a_small_step_reference(solver: Path, tmp_
     assert 0.1 < ref < 0.9
     assert abs(large - ref) < 3 * sigma
     assert abs(shares["large_no_bridge"] - ref) < 5 * sigma
+
+
+def test_advise_reports_the_accelerations() -> None:
+    from pycolloid.advise import advise
+
+    lines = advise(Scene.from_toml(Path(__file__).parents[1] / "cases" / "deposition_long" / "scene.toml")).text()
+    assert "fluid solved until steady at steady_dt = 0.001 s, then frozen" in lines
+    assert "supply layer: surfaces within 1.13e-05 m of a wall, 0.00873 of the inflow" in lines
+    assert "deposition from beyond it 0.0001" in lines and "Brownian-bridge capture test on" in lines
