@@ -357,6 +357,10 @@ def deposition() -> Case:
 # --------------------------------------------------------------------------
 
 LONG_DT, LONG_STEADY_DT, LONG_END, LONG_WRITE = 0.01, 1e-3, 3000.0, 150.0  # [s]
+#: Injection plane [m]: past the entry cells, where the discrete flow adjusts the inlet profile with a
+#: cross-flow towards the walls (38 um/s in the first cell, a factor ~4 less per cell: 1e-4 um/s at 1 mm,
+#: against the diffusion velocity D/delta ~ 0.2 um/s)
+LONG_INJECTION_X = 1.05e-3
 
 
 def deposition_long() -> Case:
@@ -367,7 +371,7 @@ def deposition_long() -> Case:
     d = 0.5e-6
     clear = d / 2 + 0.1e-6
     box_y = (clear, H - clear)
-    layer = supply.supply_layer(gap=H, length=L, mean_velocity=INLET_SPEED, diameter=d, nu=NU, rho=RHO_WATER,
+    layer = supply.supply_layer(gap=H, length=L - LONG_INJECTION_X, mean_velocity=INLET_SPEED, diameter=d, nu=NU, rho=RHO_WATER,
                                 T=298.15, box_y=box_y)
     scene["description"] = ("The deposition scene for 50 minutes (Unni & Yang's experiment): d = 0.5 um, 60,000 "
                             "particles/s, Gregory + LSA at 0.1 M, Brownian motion and Brenner wall hydrodynamics")
@@ -380,13 +384,13 @@ def deposition_long() -> Case:
     scene["fluid"]["steady_dt"] = Note(LONG_STEADY_DT, "s")
     scene["injection"] = {
         "#": (f"The inflow of the real concentration n = rate/(U G W) = {60000.0 / (INLET_SPEED * H * W):.3g} /m^3 "
-              f"on the plane x = 10 um, flux-weighted;\nonly the supply layer is tracked: surfaces within "
+              f"on the plane x = {LONG_INJECTION_X * 1e3:g} mm\n(past the entry cells, where the discrete flow turns the inlet profile with a cross-flow towards the walls:\n38 um/s in the first cell, 1e-4 um/s at 1 mm), flux-weighted;\nonly the supply layer is tracked: surfaces within "
               f"b = {layer.thickness * 1e6:.3g} um = {layer.thickness / layer.delta_end:.3g} delta(L) of a wall "
               f"(delta(L) = {layer.delta_end * 1e6:.3g} um, D = {layer.diffusivity:.3g} m^2/s),\n"
               f"{layer.fraction:.4g} of the inflow ({60000.0 * layer.fraction:.4g} particles/s); the deposition "
               f"from beyond the layer is {layer.leak:.2g} (pycolloid.supply)."),
         "model": "poisson", "start": 0.0, "end": LONG_END,
-        "box_min": [1e-5, clear, 0.0], "box_max": [1e-5, H - clear, W],
+        "box_min": [LONG_INJECTION_X, clear, 0.0], "box_max": [LONG_INJECTION_X, H - clear, W],
         "rate": Note(60000.0, "particles per second over the whole gap"), "diameter_mean": d,
         "flux_weighted": True, "supply_layer": "auto"}
     scene["physics"] = {"#": ("Brownian motion and Brenner's hindered mobilities on; two-way coupling kept (its source "
