@@ -193,5 +193,5 @@ def test_advise_reports_the_accelerations() -> None:
 
     lines = advise(Scene.from_toml(Path(__file__).parents[1] / "cases" / "deposition_long" / "scene.toml")).text()
     assert "fluid solved until steady at steady_dt = 0.001 s, then frozen" in lines
-    assert "supply layer: surfaces within 1.13e-05 m of a wall, 0.00873 of the inflow" in lines
+    assert "supply layer: surfaces within 1.09e-05 m of a wall, 0.008133 of the inflow (488 of 6e+04" in lines
     assert "deposition from beyond it 0.0001" in lines and "Brownian-bridge capture test on" in lines
