@@ -397,12 +397,14 @@ def deposition_long() -> Case:
                               "is measured\nand reported; the fluid is solved again if it grows); no collisions "
                               "(at 1e13 /m^3 a particle meets another\nonce in ~1e3 s, its residence is ~10 s)."),
                         "coupling": "twoWay", "brownian": True, "wall_hydrodynamics": "Brenner",
-                        "brownian_bridge": True}
+                        "brownian_bridge": True, "sub_step_scale": "force"}
     merge(scene, colloidal("Gregory", "LSA", 0.1))
     scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (SPEC 3.4), so particles that reach the wall deposit:\n"
                                "the favourable conditions of Unni & Yang (2005), where theta(t) is close to linear.")
     scene["run"] = {"#": ("dt = 10 ms: the near-wall sub-steps resolve the DLVO range, Brownian kicks and the "
-                          "hindered mobilities;\ntheta(t) per wall is written every step (postProcessing/.../"
+                          "hindered mobilities\n(sub_step_scale = \"force\": a drift step moves at most a tenth of "
+                          "the force's own length |F/F'|, h/2 for Van der Waals,\nnot of the 1 nm Debye length, "
+                          "where the double layer has decayed: 3x fewer sub-steps);\ntheta(t) per wall is written every step (postProcessing/.../"
                           "deposition.dat); resume with pycolloid run --resume."),
                     "dt": LONG_DT, "end_time": LONG_END, "write_control": "runTime",
                     "write_interval": Note(LONG_WRITE, "s"), "write_format": "binary"}

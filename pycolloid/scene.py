@@ -220,6 +220,9 @@ class Physics:
     hydrophobic: str = "none"  # hydrophobic force model (SPEC 9)
     particle_particle: bool = False  # colloidal forces between particles too (SPEC 3.3, 9)
     brownian_bridge: bool = False  # Brownian-bridge capture test per near-wall sub-step (brownian bridge)
+    #: The sub-steps' displacement length: "decay" (the models' decay length) or "force" (the larger of it and
+    #: the force's own |F/(dF/dh)|) (colloidal subStepScale)
+    sub_step_scale: str = "decay"
 
     @property
     def colloidal_on(self) -> bool:
@@ -731,7 +734,8 @@ def _walls(sec: _Section | None) -> Walls | None:
 
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
                 "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle",
-                "brownian_bridge")
+                "brownian_bridge", "sub_step_scale")
+SUB_STEP_SCALES = ("decay", "force")
 
 
 def _physics(sec: _Section | None) -> Physics | None:
@@ -751,6 +755,7 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.choice("hydrophobic", HYDROPHOBIC_MODELS, "none"),
         sec.boolean("particle_particle", False),
         sec.boolean("brownian_bridge", False),
+        sec.choice("sub_step_scale", SUB_STEP_SCALES, "decay"),
     )
     if None in values:
         return None

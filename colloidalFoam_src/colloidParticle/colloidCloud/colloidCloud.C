@@ -69,6 +69,10 @@ Foam::colloidCloud::colloidCloud
     subStepLength_(colloidalDict_.getOrDefault<scalar>("subStepLength", 0.1)),
     subStepEnergy_(colloidalDict_.getOrDefault<scalar>("subStepEnergy", 0.25)),
     maxSubSteps_(colloidalDict_.getOrDefault<label>("maxSubSteps", 1000)),
+    forceScaleBound_
+    (
+        colloidalDict_.getOrDefault<word>("subStepScale", "decay") == "force"
+    ),
     adsorption_
     (
         optionalDict(particleProperties_, "adsorption")
@@ -140,6 +144,19 @@ Foam::colloidCloud::colloidCloud
             << exit(FatalIOError);
     }
 
+    {
+        const word scale
+        (
+            colloidalDict_.getOrDefault<word>("subStepScale", "decay")
+        );
+        if (scale != "decay" && scale != "force")
+        {
+            FatalIOErrorInFunction(colloidalDict_)
+                << "subStepScale " << scale << " in "
+                << colloidalDict_.name() << ": valid are decay, force"
+                << exit(FatalIOError);
+        }
+    }
     if (!(subStepLength_ > 0) || !(subStepEnergy_ > 0) || maxSubSteps_ < 1)
     {
         FatalIOErrorInFunction(colloidalDict_)

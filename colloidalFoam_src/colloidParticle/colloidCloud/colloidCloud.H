@@ -101,6 +101,11 @@ class colloidCloud
         //- At most this many sub-steps per particle and time step
         const label maxSubSteps_;
 
+        //- The displacement bound's length: the models' decay length
+        //  (`subStepScale decay`, the default) or the larger of it and the
+        //  force's own |F/(dF/dh)| (`force`)
+        const bool forceScaleBound_;
+
         //- Adsorption (SPEC 8)
         const bool adsorption_;
         const scalar H0_;
@@ -293,6 +298,7 @@ public:
             scalar subStepLength() const { return subStepLength_; }
             scalar subStepEnergy() const { return subStepEnergy_; }
             label maxSubSteps() const { return maxSubSteps_; }
+            bool forceScaleBound() const { return forceScaleBound_; }
 
             //- Colloidal force magnitude (positive repulsive) on a sphere of
             //  radius a at separation h: VdW + EDL, zero outside the cutoff,

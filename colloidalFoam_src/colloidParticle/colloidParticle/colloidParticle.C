@@ -291,13 +291,15 @@ Foam::scalar Foam::colloidParticle::subStepFraction
     scalar tau = trackTime;
 
     // Displacement bound: a fraction of the gap and of the force's length
-    // scale -- the larger of the models' decay length and the force's own
-    // |F/(dF/dh)| (h/2 for unretarded Van der Waals), so that the force
-    // changes by at most subStepLength of itself per sub-step where it
-    // decays slower than the double layer --, never below 0.1 nm (or
-    // minSeparation): no Zeno steps at contact
+    // scale -- the models' decay length, or with subStepScale force the
+    // larger of it and the force's own |F/(dF/dh)| (h/2 for unretarded Van
+    // der Waals: the force changes by at most subStepLength of itself per
+    // sub-step where it decays slower than the double layer) --, never
+    // below 0.1 nm (or minSeparation): no Zeno steps at contact
     const scalar forceScale =
-        mag(wall.dFdh) > VSMALL ? mag(wall.F/wall.dFdh) : GREAT;
+        cloud.forceScaleBound() && mag(wall.dFdh) > VSMALL
+      ? mag(wall.F/wall.dFdh)
+      : scalar(0);
     const scalar length = max
     (
         cloud.subStepLength()*min
