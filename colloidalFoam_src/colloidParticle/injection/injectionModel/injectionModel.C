@@ -71,6 +71,9 @@ Foam::injectionModel::injectionModel
     layerCells_(),
     layerCumulative_(),
     layerFound_(false),
+    speed_(),
+    speedFlow_(),
+    speedMax_(0),
     boxCells_(),
     boxCellsFound_(false)
 {
@@ -420,47 +423,59 @@ Foam::label Foam::injectionModel::inject
 
     // Flux weighting: the fluid speed where the particles see it, and its
     // largest value in the cells that meet the box (the cellPoint
-    // interpolant lies between a cell's centre and point values)
-    autoPtr<speedInterpolation> speed;
-    scalar speedMax = 0;
+    // interpolant lies between a cell's centre and point values); found
+    // again only when the flow changed
+    if (supplyLayer_ > 0)
+    {
+        findLayerRegion(cloud);
+    }
     if (fluxWeighted_)
     {
         const volVectorField& Uf = mesh.lookupObject<volVectorField>("U");
-        speed.reset(new speedInterpolation(Uf));
-        const pointVectorField& Up = speed->pointValues();
-        const labelListList& cellPoints = mesh.cellPoints();
-        // With a supply layer the bound over its cells (all that are drawn)
-        if (supplyLayer_ > 0)
+        const bool changed = returnReduce
+        (
+            !speed_.valid()
+         || speedFlow_.size() != Uf.size()
+         || speedFlow_ != Uf.primitiveField(),
+            orOp<bool>()
+        );
+        if (changed)
         {
-            findLayerRegion(cloud);
-        }
-        labelList localLayerCells;
-        if (supplyLayer_ > 0)
-        {
-            DynamicList<label> mine;
-            forAll(layerCells_, k)
+            speedInterpolation* speed = new speedInterpolation(Uf);
+            speed_.reset(speed);
+            speedFlow_ = Uf.primitiveField();
+            const pointVectorField& Up = speed->pointValues();
+            const labelListList& cellPoints = mesh.cellPoints();
+            // With a supply layer the bound over its cells (all drawn)
+            labelList localLayerCells;
+            if (supplyLayer_ > 0)
             {
-                if (layerProcs_[k] == Pstream::myProcNo())
+                DynamicList<label> mine;
+                forAll(layerCells_, k)
                 {
-                    mine.append(layerCells_[k]);
+                    if (layerProcs_[k] == Pstream::myProcNo())
+                    {
+                        mine.append(layerCells_[k]);
+                    }
+                }
+                localLayerCells.transfer(mine);
+            }
+            scalar largest = 0;
+            for
+            (
+                const label celli
+              : (supplyLayer_ > 0 ? localLayerCells : boxCells(mesh))
+            )
+            {
+                largest = max(largest, mag(Uf[celli]));
+                for (const label pointi : cellPoints[celli])
+                {
+                    largest = max(largest, mag(Up[pointi]));
                 }
             }
-            localLayerCells.transfer(mine);
+            speedMax_ = returnReduce(largest, maxOp<scalar>());
         }
-        for
-        (
-            const label celli
-          : (supplyLayer_ > 0 ? localLayerCells : boxCells(mesh))
-        )
-        {
-            speedMax = max(speedMax, mag(Uf[celli]));
-            for (const label pointi : cellPoints[celli])
-            {
-                speedMax = max(speedMax, mag(Up[pointi]));
-            }
-        }
-        reduce(speedMax, maxOp<scalar>());
-        if (!(speedMax > 0))
+        if (!(speedMax_ > 0))
         {
             FatalErrorInFunction
                 << "injection box " << boxMin_ << " " << boxMax_
@@ -469,11 +484,8 @@ Foam::label Foam::injectionModel::inject
                 << exit(FatalError);
         }
     }
-
-    if (supplyLayer_ > 0)
-    {
-        findLayerRegion(cloud);
-    }
+    const scalar speedMax = speedMax_;
+    const interpolationCellPoint<vector>* speed = speed_.get();
 
     // Positions: every processor draws the same points (and, flux-weighted,
     // the same acceptance numbers); the processor whose cell holds a point

@@ -55,6 +55,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "boundBox.H"
+#include "interpolationCellPoint.H"
 #include "scalarField.H"
 
 namespace Foam
@@ -103,6 +104,13 @@ protected:
         mutable labelList layerCells_;
         mutable scalarField layerCumulative_;
         mutable bool layerFound_;
+
+        //- Flux weighting: the flow as the particles see it and the bound
+        //  of the acceptance, kept while the flow's cell values do not
+        //  change (a frozen flow: built once, not every step)
+        mutable autoPtr<interpolationCellPoint<vector>> speed_;
+        mutable vectorField speedFlow_;
+        mutable scalar speedMax_;
 
         //- The cells that meet the box (found at the first flux-weighted
         //  injection; the mesh does not change)
