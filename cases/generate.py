@@ -356,7 +356,7 @@ def deposition() -> Case:
 # The deposition scene at experimental time scales: 50 minutes, all physics on
 # --------------------------------------------------------------------------
 
-LONG_DT, LONG_STEADY_DT, LONG_END, LONG_WRITE = 0.01, 1e-3, 3000.0, 150.0  # [s]
+LONG_DT, LONG_STEADY_DT, LONG_END, LONG_WRITE = 0.02, 1e-3, 3000.0, 150.0  # [s]
 #: Injection plane [m]: past the entry cells, where the discrete flow adjusts the inlet profile with a
 #: cross-flow towards the walls (38 um/s in the first cell, a factor ~4 less per cell: 1e-4 um/s at 1 mm,
 #: against the diffusion velocity D/delta ~ 0.2 um/s)
@@ -401,7 +401,7 @@ def deposition_long() -> Case:
     merge(scene, colloidal("Gregory", "LSA", 0.1))
     scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (SPEC 3.4), so particles that reach the wall deposit:\n"
                                "the favourable conditions of Unni & Yang (2005), where theta(t) is close to linear.")
-    scene["run"] = {"#": ("dt = 10 ms: the near-wall sub-steps resolve the DLVO range, Brownian kicks and the "
+    scene["run"] = {"#": ("dt = 20 ms: the near-wall sub-steps resolve the DLVO range, Brownian kicks and the "
                           "hindered mobilities\n(sub_step_scale = \"force\": a drift step moves at most a tenth of "
                           "the force's own length |F/F'|, h/2 for Van der Waals,\nnot of the 1 nm Debye length, "
                           "where the double layer has decayed: 3x fewer sub-steps);\ntheta(t) per wall is written every step (postProcessing/.../"

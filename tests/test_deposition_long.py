@@ -176,9 +176,9 @@ def adsorbed_share(case: Path, log: str) -> tuple[float, int]:
 
 @pytest.mark.solver
 def test_large_step_deposition_matches_a_small_step_reference(solver: Path, tmp_path: Path) -> None:
-    """dt = 10 ms with the near-wall sub-steps and the bridge test captures what dt = 1 ms does."""
+    """dt = 20 ms (the long scene's) with the near-wall sub-steps and the bridge test captures what dt = 1 ms does."""
     shares = {}
-    for name, dt, bridge in (("reference", 1e-3, True), ("large", 1e-2, True), ("large_no_bridge", 1e-2, False)):
+    for name, dt, bridge in (("reference", 1e-3, True), ("large", 2e-2, True), ("large_no_bridge", 2e-2, False)):
         log = run(brownian_sink(dt, bridge), tmp_path / name)
         shares[name], n = adsorbed_share(tmp_path / name, log)
     ref, large = shares["reference"], shares["large"]
