@@ -120,9 +120,13 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
-        if (runTime.writeTime() && freezeWhenSteady && cloud.coupling().twoWay())
+        if (runTime.writeTime() && freezeWhenSteady)
         {
-            steady.reportSource(Info, runTime);
+            steadyFlow::writeState(runTime, !solveFluid);
+            if (cloud.coupling().twoWay())
+            {
+                steady.reportSource(Info, runTime);
+            }
         }
 
         cloud.report();

@@ -103,6 +103,15 @@ steadyFlow steady(cloud.particleProperties());
         if (solveFluid && changing.empty())
         {
             freezeWhenSteady = true;
+            // A run resumed from a time the flow was frozen at keeps it
+            // frozen (the uninterrupted run did not solve it again)
+            if (steady.readFrozen(runTime))
+            {
+                solveFluid = false;
+                Info<< "Fluid frozen as read (uniform/steadyFlow of time "
+                    << runTime.timeName() << ": frozen when written)"
+                    << nl << endl;
+            }
             Info<< "Fluid solved until steady, then frozen (solveFluid auto): ";
             steady.describe(Info);
             if (cloud.coupling().twoWay())

@@ -251,6 +251,48 @@ public:
 
     scalar coupling() const { return coupling_; }
 
+    //- Whether the flow was frozen at the start time (uniform/steadyFlow
+    //  of the start time, written by writeState); false when absent
+    static bool readFrozen(const Time& runTime)
+    {
+        IOobject io
+        (
+            "steadyFlow",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (!io.typeHeaderOk<IOdictionary>(true))
+        {
+            return false;
+        }
+        const IOdictionary dict(io);
+        return dict.getOrDefault<bool>("frozen", false);
+    }
+
+    //- At a write: whether the flow is frozen, for a resumed run
+    static void writeState(const Time& runTime, const bool frozen)
+    {
+        IOdictionary dict
+        (
+            IOobject
+            (
+                "steadyFlow",
+                runTime.timeName(),
+                "uniform",
+                runTime,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        dict.add("frozen", frozen);
+        dict.regIOobject::write();
+    }
+
     //- The time step while the flow is solved: deltaT if given and
     //  shorter than the run's, else the run's
     scalar solvingDeltaT(const scalar runDeltaT) const
