@@ -102,6 +102,11 @@ class colloidCloud
         //- At most this many sub-steps per particle and time step
         const label maxSubSteps_;
 
+        //- The displacement bound's length: the models' decay length
+        //  (`subStepScale decay`, the default) or the larger of it and the
+        //  force's own |F/(dF/dh)| (`force`)
+        const bool forceScaleBound_;
+
         //- Adsorption (SPEC 8)
         const bool adsorption_;
         const scalar H0_;
@@ -302,6 +307,7 @@ public:
             scalar subStepLength() const { return subStepLength_; }
             scalar subStepEnergy() const { return subStepEnergy_; }
             label maxSubSteps() const { return maxSubSteps_; }
+            bool forceScaleBound() const { return forceScaleBound_; }
 
             //- Colloidal force magnitude (positive repulsive) on a sphere of
             //  radius a at separation h: VdW + EDL, zero outside the cutoff,
@@ -315,6 +321,13 @@ public:
             bool adsorbs(const scalar h, const scalar a) const
             {
                 return adsorption_ && h <= H0_*a;
+            }
+
+            //- The separation below which a particle of radius a is
+            //  adsorbed (-1 without adsorption)
+            scalar adsorptionGap(const scalar a) const
+            {
+                return adsorption_ ? H0_*a : scalar(-1);
             }
 
         // Accounting

@@ -325,12 +325,23 @@ Foam::scalar Foam::colloidParticle::subStepFraction
 
     scalar tau = trackTime;
 
-    // Displacement bound: a fraction of the gap and of the force's decay
-    // length, never below 0.1 nm (or minSeparation): no Zeno steps at
-    // contact
+    // Displacement bound: a fraction of the gap and of the force's length
+    // scale -- the models' decay length, or with subStepScale force the
+    // larger of it and the force's own |F/(dF/dh)| (h/2 for unretarded Van
+    // der Waals: the force changes by at most subStepLength of itself per
+    // sub-step where it decays slower than the double layer) --, never
+    // below 0.1 nm (or minSeparation): no Zeno steps at contact
+    const scalar forceScale =
+        cloud.forceScaleBound() && mag(wall.dFdh) > VSMALL
+      ? mag(wall.F/wall.dFdh)
+      : scalar(0);
     const scalar length = max
     (
-        cloud.subStepLength()*min(max(h_, scalar(0)), forces.decayLength()),
+        cloud.subStepLength()*min
+        (
+            max(h_, scalar(0)),
+            max(forces.decayLength(), forceScale)
+        ),
         max(forces.minSeparation(), colloidalForces::defaultMinSeparation)
     );
     if (un*tau > length)
@@ -379,6 +390,41 @@ Foam::scalar Foam::colloidParticle::subStepFraction
     }
 
     return max(tau/trackTime, scalar(1)/cloud.maxSubSteps());
+}
+
+
+bool Foam::colloidParticle::bridgeCaptures
+(
+    const colloidCloud& cloud,
+    const wallState& wall,
+    const scalar h0,
+    const scalar dt
+) const
+{
+    const scalar hA = cloud.adsorptionGap(radius());
+    if (wall.patch < 0 || hA < 0 || !(dt > 0))
+    {
+        return false;
+    }
+    const scalar x0 = h0 - hA;
+    const scalar x1 = h_ - hA;
+    if (!(x0 > 0) || !(x1 > 0))
+    {
+        return false;
+    }
+    // D_perp = k_B T/(zeta lambdaPerp) at the start of the sub-step
+    const scalar Dperp =
+        cloud.brownian().kT()
+       /(mass(cloud.rhop())*stokesDc(cloud)*wall.lambda.perp);
+    const scalar exponent = x0*x1/(Dperp*dt);
+    if (exponent > 40)
+    {
+        // exp(-40) = 4e-18: no draw (most sub-steps)
+        return false;
+    }
+    // Its own stream: the kicks' draws are unchanged by the test
+    Random rnd(cloud.particleRandom(origProc(), origId(), -1 - subStep_));
+    return rnd.sample01<scalar>() < std::exp(-exponent);
 }
 
 
@@ -504,11 +550,19 @@ bool Foam::colloidParticle::move
         const scalar dt = (stepFraction() - sfrac)*trackTime;
         const vector Uc = fluidVelocity(cloud, td.UInterp(), travelled);
 
+        const scalar hStart = h_;
+        const wallState wallStart = wall;
+
         U_ -= Ub_;
         const updateResult update =
             updateVelocity(cloud, travelled, Uc, td.g(), dt, trackTime);
         U_ += Ub_;
         wall = update.wall;
+
+        const bool bridged =
+            brownian
+         && cloud.brownian().bridge()
+         && bridgeCaptures(cloud, wallStart, hStart, dt);
         maxFraction = update.maxFraction;
 
         const bool contact = touches && remaining <= 0;
@@ -521,7 +575,7 @@ bool Foam::colloidParticle::move
             endKick();
         }
 
-        if (cloud.adsorbs(h_, radius()))
+        if (bridged || cloud.adsorbs(h_, radius()))
         {
             // SPEC 8: immobilised in the primary minimum, kept in the cloud
             adsorbed_ = 1;

@@ -3,6 +3,7 @@
 #include "ListOps.H"
 #include "volFields.H"
 #include "interpolationCellPoint.H"
+#include <algorithm>
 
 namespace Foam
 {
@@ -79,6 +80,16 @@ Foam::injectionModel::injectionModel
     diameterMean_(0),
     diameterVariance_(0),
     fluxWeighted_(false),
+    supplyLayer_(0),
+    supplyFraction_(1),
+    layerBoxes_(),
+    layerProcs_(),
+    layerCells_(),
+    layerCumulative_(),
+    layerFound_(false),
+    speed_(),
+    speedFlow_(),
+    speedMax_(0),
     boxCells_(),
     boxCellsFound_(false)
 {
@@ -97,6 +108,13 @@ Foam::injectionModel::injectionModel
     diameterVariance_ = dict.get<scalar>("diameterVariance");
     fluxWeighted_ = dict.getOrDefault<bool>("fluxWeighted", false);
 
+    if (dict.found("supplyLayer") && dict.get<word>("model") != "poisson")
+    {
+        FatalIOErrorInFunction(dict)
+            << "injection supplyLayer " << dict.get<scalar>("supplyLayer")
+            << " in " << dict.name() << ": only with model poisson (model "
+            << dict.get<word>("model") << ")" << exit(FatalIOError);
+    }
     if (end_ < start_)
     {
         refuse(dict, "end", end_, "end >= start");
@@ -221,6 +239,162 @@ const Foam::labelList& Foam::injectionModel::boxCells
 }
 
 
+void Foam::injectionModel::readSupplyLayer(const dictionary& dict)
+{
+    supplyLayer_ = dict.getOrDefault<scalar>("supplyLayer", 0);
+    if (!dict.found("supplyLayer"))
+    {
+        if (dict.found("supplyFraction"))
+        {
+            refuse
+            (
+                dict, "supplyFraction", dict.get<scalar>("supplyFraction"),
+                "a supplyLayer too (or no supplyFraction)"
+            );
+        }
+        return;
+    }
+    if (!(supplyLayer_ > 0))
+    {
+        refuse(dict, "supplyLayer", supplyLayer_, "> 0 [m]");
+    }
+    supplyFraction_ = dict.get<scalar>("supplyFraction");
+    if (!(supplyFraction_ > 0 && supplyFraction_ <= 1))
+    {
+        refuse(dict, "supplyFraction", supplyFraction_, "0 < f <= 1");
+    }
+    Info<< "Injection: supply layer " << supplyLayer_ << " m from the walls,"
+        << " " << supplyFraction_ << " of the box's particles";
+    if (dict.found("supplyLeak"))
+    {
+        Info<< "; share of the deposition from beyond it "
+            << dict.get<scalar>("supplyLeak");
+    }
+    Info<< endl;
+}
+
+
+void Foam::injectionModel::findLayerRegion(const colloidCloud& cloud) const
+{
+    if (layerFound_)
+    {
+        return;
+    }
+    const polyMesh& mesh = cloud.pMesh();
+    const pointField& points = mesh.points();
+    const labelListList& cellPoints = mesh.cellPoints();
+    const boundBox box(boxMin_, boxMax_);
+    // The largest radius drawn in practice (5 standard deviations)
+    const scalar radius = 0.5*(diameterMean_ + 5*sqrt(diameterVariance_));
+
+    DynamicList<boundBox> boxes;
+    DynamicList<label> cells;
+    for (const label celli : boxCells(mesh))
+    {
+        boundBox bb(points, cellPoints[celli], false);
+        // A cell some of whose points may lie within the layer: its centre
+        // within the layer plus the cell's half diagonal of a wall
+        const scalar reach = supplyLayer_ + radius + 0.5*mag(bb.span());
+        if (!cloud.walls().nearest(bb.centre(), celli, reach).found)
+        {
+            continue;
+        }
+        bb.min() = max(bb.min(), box.min());
+        bb.max() = min(bb.max(), box.max());
+        if (bb.valid())
+        {
+            boxes.append(bb);
+            cells.append(celli);
+        }
+    }
+
+    // The same list on every processor, in processor order
+    List<List<boundBox>> allBoxes(Pstream::nProcs());
+    List<labelList> allCells(Pstream::nProcs());
+    allBoxes[Pstream::myProcNo()] = boxes;
+    allCells[Pstream::myProcNo()] = cells;
+    Pstream::gatherList(allBoxes);
+    Pstream::scatterList(allBoxes);
+    Pstream::gatherList(allCells);
+    Pstream::scatterList(allCells);
+
+    DynamicList<boundBox> gBoxes;
+    DynamicList<label> gProcs, gCells;
+    DynamicList<scalar> cumulative;
+    scalar sum = 0;
+    forAll(allBoxes, proci)
+    {
+        forAll(allBoxes[proci], k)
+        {
+            const boundBox& bb = allBoxes[proci][k];
+            scalar measure = 1;
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                if (boxMax_[i] > boxMin_[i])
+                {
+                    measure *= bb.max()[i] - bb.min()[i];
+                }
+            }
+            sum += measure;
+            gBoxes.append(bb);
+            gProcs.append(proci);
+            gCells.append(allCells[proci][k]);
+            cumulative.append(sum);
+        }
+    }
+    if (!(sum > 0))
+    {
+        FatalErrorInFunction
+            << "injection box " << boxMin_ << " " << boxMax_
+            << ": no part of it lies within supplyLayer " << supplyLayer_
+            << " of a wall" << exit(FatalError);
+    }
+    layerBoxes_.transfer(gBoxes);
+    layerProcs_.transfer(gProcs);
+    layerCells_.transfer(gCells);
+    layerCumulative_.transfer(cumulative);
+    layerCumulative_ /= sum;
+    layerFound_ = true;
+}
+
+
+Foam::label Foam::injectionModel::drawInLayer(Random& rnd, point& x) const
+{
+    const scalar u = rnd.sample01<scalar>();
+    const label k = min
+    (
+        label
+        (
+            std::upper_bound
+            (
+                layerCumulative_.cbegin(), layerCumulative_.cend(), u
+            )
+          - layerCumulative_.cbegin()
+        ),
+        layerCumulative_.size() - 1
+    );
+    x = rnd.position<vector>(layerBoxes_[k].min(), layerBoxes_[k].max());
+    return k;
+}
+
+
+bool Foam::injectionModel::inSupplyLayer
+(
+    const colloidCloud& cloud,
+    const point& x,
+    const label celli,
+    const scalar d
+) const
+{
+    if (supplyLayer_ <= 0)
+    {
+        return true;
+    }
+    // Centre within a radius plus the layer of a wall face
+    return cloud.walls().nearest(x, celli, 0.5*d + supplyLayer_).found;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::injectionModel::inject
@@ -265,25 +439,59 @@ Foam::label Foam::injectionModel::inject
 
     // Flux weighting: the fluid speed where the particles see it, and its
     // largest value in the cells that meet the box (the cellPoint
-    // interpolant lies between a cell's centre and point values)
-    autoPtr<speedInterpolation> speed;
-    scalar speedMax = 0;
+    // interpolant lies between a cell's centre and point values); found
+    // again only when the flow changed
+    if (supplyLayer_ > 0)
+    {
+        findLayerRegion(cloud);
+    }
     if (fluxWeighted_)
     {
         const volVectorField& Uf = mesh.lookupObject<volVectorField>("U");
-        speed.reset(new speedInterpolation(Uf));
-        const pointVectorField& Up = speed->pointValues();
-        const labelListList& cellPoints = mesh.cellPoints();
-        for (const label celli : boxCells(mesh))
+        const bool changed = returnReduce
+        (
+            !speed_.valid()
+         || speedFlow_.size() != Uf.size()
+         || speedFlow_ != Uf.primitiveField(),
+            orOp<bool>()
+        );
+        if (changed)
         {
-            speedMax = max(speedMax, mag(Uf[celli]));
-            for (const label pointi : cellPoints[celli])
+            speedInterpolation* speed = new speedInterpolation(Uf);
+            speed_.reset(speed);
+            speedFlow_ = Uf.primitiveField();
+            const pointVectorField& Up = speed->pointValues();
+            const labelListList& cellPoints = mesh.cellPoints();
+            // With a supply layer the bound over its cells (all drawn)
+            labelList localLayerCells;
+            if (supplyLayer_ > 0)
             {
-                speedMax = max(speedMax, mag(Up[pointi]));
+                DynamicList<label> mine;
+                forAll(layerCells_, k)
+                {
+                    if (layerProcs_[k] == Pstream::myProcNo())
+                    {
+                        mine.append(layerCells_[k]);
+                    }
+                }
+                localLayerCells.transfer(mine);
             }
+            scalar largest = 0;
+            for
+            (
+                const label celli
+              : (supplyLayer_ > 0 ? localLayerCells : boxCells(mesh))
+            )
+            {
+                largest = max(largest, mag(Uf[celli]));
+                for (const label pointi : cellPoints[celli])
+                {
+                    largest = max(largest, mag(Up[pointi]));
+                }
+            }
+            speedMax_ = returnReduce(largest, maxOp<scalar>());
         }
-        reduce(speedMax, maxOp<scalar>());
-        if (!(speedMax > 0))
+        if (!(speedMax_ > 0))
         {
             FatalErrorInFunction
                 << "injection box " << boxMin_ << " " << boxMax_
@@ -292,6 +500,8 @@ Foam::label Foam::injectionModel::inject
                 << exit(FatalError);
         }
     }
+    const scalar speedMax = speedMax_;
+    const interpolationCellPoint<vector>* speed = speed_.get();
 
     // Positions: every processor draws the same points (and, flux-weighted,
     // the same acceptance numbers); the processor whose cell holds a point
@@ -322,14 +532,37 @@ Foam::label Foam::injectionModel::inject
         forAll(todo, k)
         {
             const label i = todo[k];
-            x[i] = rnd.position<vector>(boxMin_, boxMax_);
+            label layerk = -1;
+            if (supplyLayer_ > 0)
+            {
+                layerk = drawInLayer(rnd, x[i]);
+            }
+            else
+            {
+                x[i] = rnd.position<vector>(boxMin_, boxMax_);
+            }
             const scalar accept =
                 fluxWeighted_ ? rnd.sample01<scalar>()*speedMax : 0;
-            cells[i] = mesh.findCell(x[i]);
+            if (layerk >= 0)
+            {
+                // Drawn in the part of the box in layer cell layerk: kept
+                // by its processor when the point lies in that cell (a
+                // point on a shared face counts for one cell only)
+                const label celli = layerCells_[layerk];
+                cells[i] =
+                    layerProcs_[layerk] == Pstream::myProcNo()
+                 && mesh.pointInCell(x[i], celli)
+                  ? celli : -1;
+            }
+            else
+            {
+                cells[i] = mesh.findCell(x[i]);
+            }
             if
             (
                 cells[i] >= 0
              && clearOfWalls(cloud, x[i], cells[i], 0.5*d[i])
+             && inSupplyLayer(cloud, x[i], cells[i], d[i])
              && (
                     !fluxWeighted_
                  || accept < mag(speed->interpolate(x[i], cells[i]))

@@ -23,6 +23,16 @@ Description
                      uniform concentration carries, n |U| (a uniform box
                      gives n proportional to 1/|U| downstream)
 
+    Supply layer (optional, poisson only): with `supplyLayer b` (> 0 [m])
+    only positions whose surface lies within b of a wall (gap h <= b, the
+    nearest wall face of any processor) are kept, and the rate is the
+    scene's times `supplyFraction` f (0 < f <= 1), the share of the box's
+    particles that fall in the layer (with fluxWeighted, its share of the
+    flux; pycolloid computes it).  The particles injected are then those of
+    the full box that land in the layer, at the same concentration: the
+    particles beyond it, which cannot reach a wall before they leave, are
+    not tracked.
+
     Every processor draws the same numbers (the generator is seeded without
     the processor number) and only the processor whose cell holds a point
     adds the particle, so a parallel run injects the particles of the
@@ -44,6 +54,9 @@ SourceFiles
 #include "Random.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "boundBox.H"
+#include "interpolationCellPoint.H"
+#include "scalarField.H"
 
 namespace Foam
 {
@@ -76,6 +89,29 @@ protected:
         //- Position density proportional to the fluid speed (default false)
         bool fluxWeighted_;
 
+        //- Supply layer: surfaces within supplyLayer_ of a wall (0: off),
+        //  and the share of the box's particles in it
+        scalar supplyLayer_;
+        scalar supplyFraction_;
+
+        //- Supply layer: the part of the box in each cell within reach of
+        //  the layer (all processors, in processor order), the processor
+        //  and local cell of each, and their cumulative measure (the
+        //  product of the box's non-zero extents): positions are drawn in
+        //  them, not in the whole box
+        mutable List<boundBox> layerBoxes_;
+        mutable labelList layerProcs_;
+        mutable labelList layerCells_;
+        mutable scalarField layerCumulative_;
+        mutable bool layerFound_;
+
+        //- Flux weighting: the flow as the particles see it and the bound
+        //  of the acceptance, kept while the flow's cell values do not
+        //  change (a frozen flow: built once, not every step)
+        mutable autoPtr<interpolationCellPoint<vector>> speed_;
+        mutable vectorField speedFlow_;
+        mutable scalar speedMax_;
+
         //- The cells that meet the box (found at the first flux-weighted
         //  injection; the mesh does not change)
         mutable labelList boxCells_;
@@ -94,6 +130,27 @@ protected:
 
         //- The cells of mesh whose bounding box meets the injection box
         const labelList& boxCells(const polyMesh& mesh) const;
+
+        //- Read supplyLayer and supplyFraction (poisson only: a model
+        //  calls it to accept them)
+        void readSupplyLayer(const dictionary& dict);
+
+        //- Find layerBoxes_ etc. (once)
+        void findLayerRegion(const colloidCloud& cloud) const;
+
+        //- A uniform point of the layer region: its index k in
+        //  layerBoxes_ and the point
+        label drawInLayer(Random& rnd, point& x) const;
+
+        //- True when a sphere of diameter d at x in celli is in the supply
+        //  layer (always without one)
+        bool inSupplyLayer
+        (
+            const colloidCloud& cloud,
+            const point& x,
+            const label celli,
+            const scalar d
+        ) const;
 
 
 public:
