@@ -165,9 +165,10 @@ def bench_case(case_dir: Path, n_particles: int, variant: str, mesh: BenchMesh =
     case_dir = Path(case_dir)
     case_dir.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=case_dir.parent) as tmp:
-        cloud_file = Path(tmp) / "cloud.npy"
-        np.save(cloud_file, seed_particles(n_particles, lengths, diameter, u_mean, seed))
-        data["particles"]["file"] = str(cloud_file)
+        if n_particles > 0:  # the no-particle run has no particle file (an empty one is refused)
+            cloud_file = Path(tmp) / "cloud.npy"
+            np.save(cloud_file, seed_particles(n_particles, lengths, diameter, u_mean, seed))
+            data["particles"]["file"] = str(cloud_file)
         write_case(Scene.from_dict(data, source=str(SCENE)), case_dir, force=True)
 
     _set_entry(case_dir / "system" / "controlDict", "runTimeModifiable", "false")  # no file monitoring
