@@ -75,7 +75,7 @@ def window_msd(times: list[Particles]) -> np.ndarray:
 
 @pytest.mark.parametrize(("dt", "seed"), [(1e-6, 11), (1e-5, 12), (1e-4, 13), (1e-3, 14)])
 def test_free_diffusion_msd_is_2Dt(solver: Path, tmp_path: Path, dt: float, seed: int) -> None:
-    times = run(free_scene(dt, 101, 20, seed=seed), tmp_path / "free")
+    times = run(free_scene(dt, 100, 20, seed=seed), tmp_path / "free")
     assert len(times[-1]) == 22**3 and len(times) == 6  # t = 0, 20 .. 100 steps
     t = 20 * dt  # the windows: writes every 20 steps
     ratio = window_msd(times) / (2 * D_INF * t)

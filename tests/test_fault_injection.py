@@ -388,9 +388,17 @@ def test_injected_particles_never_start_inside_a_wall(solver: Path, tmp_path: Pa
     """Diameters of sd 10 um around 1 um (diameter_variance 1e-10 m^2) in a 200 um gap: a draw whose
     surface would cross a wall is drawn again, so every particle starts with h > 0."""
     toml = (Path(__file__).resolve().parents[1] / "cases" / "default" / "scene.toml").read_text()
-    assert "diameter_mean = 1e-06\n" in toml
-    toml = toml.replace("diameter_mean = 1e-06\n", "diameter_mean = 1e-06\ndiameter_variance = 1e-10\n")
-    toml = toml.replace("end_time = 0.3", "end_time = 0.01").replace("write_interval = 0.03", "write_interval = 0.01")
+    edits = {  # the default scene, injecting 1 um diameters of sd 10 um across the whole gap
+        "box_min = [5e-05, 5e-07, 1e-06]": "box_min = [5e-05, 1e-06, 1e-06]",
+        "box_max = [0.00015, 2e-06, 0.000199]": "box_max = [0.00015, 0.000199, 0.000199]",
+        "diameter_mean = 5e-07\n": "diameter_mean = 1e-06\ndiameter_variance = 1e-10\n",
+        "count_mean = 0.5 ": "count_mean = 2.0 ",
+        "end_time = 1.0": "end_time = 0.01",
+        "write_interval = 0.05 ": "write_interval = 0.01 ",
+    }
+    for before, after in edits.items():
+        assert before in toml, before
+        toml = toml.replace(before, after)
     path = tmp_path / "scene.toml"
     path.write_text(toml)
     case = new_case(path, tmp_path / "case")
