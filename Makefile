@@ -12,7 +12,7 @@ PYTEST_ARGS ?=
 # The venv's commands first on PATH for every recipe (tests that start `pycolloid` find this one)
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: setup venv solver valgrind demo test verify bench clean-build
+.PHONY: setup venv solver valgrind lint demo test verify bench clean-build
 
 APT_INSTALL = DEBIAN_FRONTEND=noninteractive apt-get install -y -q
 
@@ -55,8 +55,13 @@ valgrind:
 	    { apt-get update -q >/dev/null 2>&1 && apt-get install -y -q valgrind >/dev/null 2>&1; }; }; } || \
 	  { echo "valgrind is needed (make test, pycolloid bench --instructions): sudo apt-get install valgrind" >&2; exit 1; }
 
-# Set-up, then the whole test suite
-test: solver valgrind
+# Lint and types: they need no solver, so they run first
+lint: setup
+	$(VENV)/bin/ruff check pycolloid tests cases/generate.py docs
+	$(VPY) -m mypy pycolloid
+
+# Set-up, then lint, types and the whole test suite
+test: lint solver valgrind
 	$(VPY) -m pytest -q $(PYTEST_ARGS)
 
 verify: solver

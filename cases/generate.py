@@ -443,8 +443,8 @@ def leveque() -> Case:
                            f"(the absorbing\nwall compared); walls bottom y = 0 / top y = G = {G * 1e3:g} mm; cyclic "
                            f"sides z = 0 / {W * 1e6:g} um (the width only\nscales the particle count)."),
                      "kind": "channel", "lengths": [E + L, G, W], "origin": [-E, 0.0, 0.0]},
-        "mesh": {"#": (f"2 um across the gap (the cellPoint interpolation of the profile is linear in each cell: the "
-                       f"wall shear\nrate is exact to ~0.5 %); the flow does not change along x, x = 0 lies inside a cell."),
+        "mesh": {"#": ("2 um across the gap (the cellPoint interpolation of the profile is linear in each cell: the "
+                       "wall shear\nrate is exact to ~0.5 %); the flow does not change along x, x = 0 lies inside a cell."),
                  "cells": [12, 150, 1]},
         "fluid": {"#": (f"Water (SPEC 10). Mean velocity U = gamma G/6 = {U * 1e3:g} mm/s: wall shear rate gamma = "
                         f"{gam:g} 1/s; Re = {U * G / NU:.2g}."),

@@ -18,13 +18,13 @@ import difflib
 import json
 import math
 import os
+import tomllib
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
-import tomllib
 from scipy.spatial import cKDTree
 
 from pycolloid.errors import SceneError
@@ -677,10 +677,16 @@ def _check_size(problems: _Problems, scene: Scene) -> None:
                      f"{have / 2**30:.3g} GiB", "fewer cells or particles (count_mean, rate, end_time)")
 
 
+def _given_section(given: Mapping[str, Any], name: str) -> Mapping[str, Any]:
+    """The table ``name`` as the scene file gave it ({} when absent or not a table)."""
+    section = given.get(name)
+    return section if isinstance(section, Mapping) else {}
+
+
 def _warn_unused(problems: _Problems, data: Any, scene: Scene) -> None:
     """Keys given that no model of the scene reads: said, since the run will not use them."""
     physics, given = scene.physics, data if isinstance(data, Mapping) else {}
-    colloidal = given.get("colloidal") if isinstance(given.get("colloidal"), Mapping) else {}
+    colloidal = _given_section(given, "colloidal")
     readers = {"hamaker": physics.van_der_waals != "none", "wavelength": physics.van_der_waals != "none",
                "cutoff": physics.colloidal_on, "force_limit": physics.colloidal_on}
     for key in ("concentration", "valence", "T", "eps_r", "zeta_particle", "zeta_wall"):
@@ -690,10 +696,10 @@ def _warn_unused(problems: _Problems, data: Any, scene: Scene) -> None:
             problems.warn(f"colloidal.{key}", colloidal[key], "no model of [physics] reads it (van_der_waals = "
                           f'"{physics.van_der_waals}", double_layer = "{physics.double_layer}")',
                           "a [physics] model that uses it (van_der_waals, double_layer), or no such key")
-    phys = given.get("physics") if isinstance(given.get("physics"), Mapping) else {}
+    phys = _given_section(given, "physics")
     if "H0" in phys and not physics.adsorption:
         problems.warn("physics.H0", phys["H0"], "adsorption is off, so H0 is not used", "adsorption = true, or no H0")
-    inj = given.get("injection") if isinstance(given.get("injection"), Mapping) else {}
+    inj = _given_section(given, "injection")
     model = scene.injection.model if scene.injection else "none"
     for key, reader in (("rate", "poisson"), ("count_mean", "perStep"), ("count_variance", "perStep")):
         if key in inj and model != reader:
@@ -873,7 +879,7 @@ def _poiseuille_ok(sec: _Section, geometry: Geometry | None, inlet: Vec3 | None)
     return ok
 
 
-def _inlet_velocity(sec: _Section, geometry: Geometry | None) -> Vec3 | None | bool:
+def _inlet_velocity(sec: _Section, geometry: Geometry | None) -> Vec3 | None | Literal[False]:
     """The inlet velocity vector (a number means "that speed into the domain"); False on a problem."""
     if geometry is None:
         return False
@@ -899,7 +905,7 @@ def _inlet_velocity(sec: _Section, geometry: Geometry | None) -> Vec3 | None | b
     return vec  # type: ignore[return-value]
 
 
-def _inlet_speed(sec: _Section, speed: float, inlets: list[Patch], accepted: str) -> Vec3 | bool:
+def _inlet_speed(sec: _Section, speed: float, inlets: list[Patch], accepted: str) -> Vec3 | Literal[False]:
     if not (math.isfinite(speed) and speed > 0):
         sec.problems.add(sec.key("inlet_velocity"), speed, "must be a finite speed > 0", accepted)
         return False

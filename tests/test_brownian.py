@@ -23,7 +23,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 from scipy.integrate import cumulative_trapezoid
 
 from pycolloid import physics

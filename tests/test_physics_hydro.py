@@ -132,7 +132,9 @@ def test_wall_drag_normal_derivative() -> None:
     x = np.geomspace(1e-3, 1e3, 121)
     d = 1e-4 * x
     analytic = np.asarray(p.wall_drag_normal_derivative(x))
-    f = lambda v: np.asarray(p.wall_drag_normal(v))
+    def f(v: np.ndarray) -> np.ndarray:
+        return np.asarray(p.wall_drag_normal(v))
+
     fd_fit = (f(x - 2 * d) - 8 * f(x - d) + 8 * f(x + d) - f(x + 2 * d)) / (12 * d)
     np.testing.assert_allclose(analytic, fd_fit, rtol=1e-8)
     # Against the exact series' slope: measured 1.5e-4 (at h/a = 1.8).
@@ -282,7 +284,9 @@ def test_hydrophobic_force_attractive_finite_and_gradient_of_energy(model: str) 
     assert np.all(np.isfinite(f)) and np.all(f < 0)  # attractive with these constants
     assert np.all(np.diff(np.abs(f)) < 0)  # weakens with distance
     d = 1e-5 * np.minimum(H_NM, 1e-9)  # well below every decay length
-    v = lambda h: np.asarray(p.hydrophobic_energy(model, h, A_P, **kw))
+    def v(h: np.ndarray) -> np.ndarray:
+        return np.asarray(p.hydrophobic_energy(model, h, A_P, **kw))
+
     fd = -(v(H_NM + d) - v(H_NM - d)) / (2 * d)
     np.testing.assert_allclose(fd, f, rtol=1e-8)
     # Positive constants make it repulsive: the sign convention of every force here.

@@ -104,7 +104,7 @@ def test_one_way_coupling_leaves_the_fluid_at_rest(solver: Path, tmp_path: Path)
     assert "Fluid solve skipped" not in log and "Solving for Ux" in log
     states = [momenta(t) for t in times(case)]
     p0 = states[0][0]
-    for p, f, _ in states:
+    for _, f, _ in states:
         assert np.all(f == 0)
     # One-way: the particles still slow down by drag, the fluid gains nothing
     assert np.linalg.norm(states[-1][0]) < 1e-3 * np.linalg.norm(p0)

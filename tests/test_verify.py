@@ -29,6 +29,9 @@ from pycolloid.verify.particle_collision import conservation
 from pycolloid.verify.wall_collision import collide, contact_check
 
 QUICK_BUDGET = 600.0  # s, issue 6
+#: The experiments the quick suite runs here: attachment's quick variant (3 minutes) has its own test
+#: (tests/test_attachment.py), which runs it once.
+SUITE = [name for name in EXPERIMENTS if name != "attachment"]
 
 
 # --------------------------------------------------------------------------
@@ -236,7 +239,7 @@ def test_json_safe() -> None:
 def quick_suite(solver: Path, tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, ExperimentResult], float]:
     out = tmp_path_factory.mktemp("verify")
     started = time.perf_counter()
-    results = run_experiments(None, out, full=False)
+    results = run_experiments(SUITE, out, full=False)
     return out, {r.name: r for r in results}, time.perf_counter() - started
 
 
@@ -249,13 +252,13 @@ def _failures(r: ExperimentResult) -> str:
 def test_quick_suite_runs_within_budget(quick_suite: tuple[Path, dict[str, ExperimentResult], float]) -> None:
     _, results, wall = quick_suite
     print(f"quick verification suite: {wall:.0f} s; " + ", ".join(f"{n} {r.wall_time:.0f} s" for n, r in results.items()))
-    assert list(results) == list(EXPERIMENTS)
+    assert list(results) == SUITE
     assert wall < QUICK_BUDGET
 
 
 @pytest.mark.solver
 @pytest.mark.slow
-@pytest.mark.parametrize("name", list(EXPERIMENTS))
+@pytest.mark.parametrize("name", SUITE)
 def test_quick_experiment_passes(quick_suite: tuple[Path, dict[str, ExperimentResult], float], name: str) -> None:
     r = quick_suite[1][name]
     assert r.checks, "no checks recorded"

@@ -285,7 +285,9 @@ def _flow(scene: Scene) -> dict[str, str]:
     nx, ny, nz = scene.mesh.cells
     gap = scene.geometry.lengths[1]
     edges = cell_edges(ny, gap, scene.mesh.grading[1])
-    u = physics.poiseuille_profile(0.5 * (edges[1:] + edges[:-1]), gap, float(np.linalg.norm(fluid.inlet_velocity)))
+    assert fluid.inlet_velocity is not None  # the scene refuses a Poiseuille profile without an inlet
+    centres = np.asarray(0.5 * (edges[1:] + edges[:-1]))
+    u = physics.poiseuille_profile(centres, gap, float(np.linalg.norm(fluid.inlet_velocity)))
     rows = [f"({float(v)!r} 0 0)" for v in u]
     # blockMesh numbers cells x fastest, then y, then z; the inlet (x min) faces y fastest, then z
     internal = "\n".join(row for _ in range(nz) for row in rows for _ in range(nx))

@@ -59,7 +59,9 @@ def lattice_cumulative(lam_edges: np.ndarray, n: int = 96) -> tuple[np.ndarray, 
     order = np.argsort(lam)
     lam, own, corner = lam[order], np.cumsum(own[order]), np.cumsum(corner[order])
     # Continuum part: (2/3) (2 pi)^-3 (4 pi / 3) Lambda^{3/2}
-    cont = lambda x: (2.0 / 3.0) * (4 * math.pi / 3) * np.minimum(x, CONTINUUM_BELOW) ** 1.5 / (2 * math.pi) ** 3
+    def cont(x: np.ndarray) -> np.ndarray:
+        return (2.0 / 3.0) * (4 * math.pi / 3) * np.minimum(x, CONTINUUM_BELOW) ** 1.5 / (2 * math.pi) ** 3
+
     idx = np.searchsorted(lam, lam_edges, side="right")
     own_c = np.where(idx > 0, own[np.maximum(idx - 1, 0)], 0.0) + cont(lam_edges)
     cor_c = np.where(idx > 0, corner[np.maximum(idx - 1, 0)], 0.0) + cont(lam_edges)

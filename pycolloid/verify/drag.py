@@ -152,7 +152,7 @@ def richardson(phi1: float, phi2: float, phi3: float, h1: float, h2: float, h3: 
             "divergent" if R >= 1 else "oscillatory divergent")
     log_ratio = math.log(abs(eps32 / eps21))
     p, iterations = abs(log_ratio) / math.log(r21), 0
-    for iterations in range(1, max_iter + 1):
+    for iterations in range(1, max_iter + 1):  # noqa: B007 -- the count is reported
         a, b = r21**p - s, r32**p - s
         q = math.log(a / b) if a > 0 and b > 0 else 0.0
         new = abs(log_ratio + q) / math.log(r21)

@@ -128,7 +128,7 @@ def run(out_dir: Path, full: bool = False, workers: int | None = None, say: Say 
         result.figures.append(Figure(str(study.plot.relative_to(out_dir)),
                                      f"Study {name}: relative error against wall time (log-log), cost and "
                                      "measured value against the varied key."))
-        {"dt": lambda: _check_dt(result, study), "mesh": lambda: _check_mesh(result, study),
-         "cutoff": lambda: _check_cutoff(result, study, full)}[name]()
+        {"dt": lambda: _check_dt(result, study), "mesh": lambda: _check_mesh(result, study),  # noqa: B023 -- called here
+         "cutoff": lambda: _check_cutoff(result, study, full)}[name]()  # noqa: B023
     result.wall_time = time.perf_counter() - started
     return result

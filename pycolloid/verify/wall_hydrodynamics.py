@@ -32,8 +32,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike
 from matplotlib.figure import Figure as MplFigure
+from numpy.typing import ArrayLike
 
 from pycolloid import foamfile, physics
 from pycolloid.foamenv import run_tool
