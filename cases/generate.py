@@ -1,11 +1,11 @@
-"""Write cases/<name>/scene.toml for the verification experiments of SPEC section 11.
+"""Write cases/<name>/scene.toml for the verification experiments of physics.md, Verification cases.
 
     python cases/generate.py          # (re)write every scene
     python cases/generate.py --check  # exit 1 if a committed scene differs
 
 The many similar scenes come from one place so they stay consistent; every
 generated scene is validated with pycolloid.scene before it is written.
-Property values are SPEC section 10's.
+Property values are those of physics.md, Material properties.
 """
 
 from __future__ import annotations
@@ -24,9 +24,9 @@ sys.path.insert(0, str(HERE.parent))
 
 from pycolloid.scene import Scene  # noqa: E402
 
-NU = 0.9e-6  # kinematic viscosity [m^2/s] (SPEC 10)
-HAMAKER = 0.91e-20  # latex-NaCl-glass [J] (SPEC 10)
-RHO_WATER, RHO_LATEX = 1000.0, 1050.0  # SPEC 10 decision
+NU = 0.9e-6  # kinematic viscosity [m^2/s] (physics.md, Material properties)
+HAMAKER = 0.91e-20  # latex-NaCl-glass [J] (physics.md, Material properties)
+RHO_WATER, RHO_LATEX = 1000.0, 1050.0  # physics.md, Material properties
 ZETA = {0.1: (-0.014, -0.018), 0.01: (-0.020, -0.023), 0.001: (-0.024, -0.028)}  # (particle, wall) [V]
 MOLAR_NAME = {0.1: "100mM", 0.01: "10mM", 0.001: "1mM"}
 # Fluid density that makes drag negligible when a case wants "no drag":
@@ -138,21 +138,21 @@ def colloidal(vdw: str, edl: str, molar: float) -> dict[str, Any]:
     zp, zw = ZETA[molar]
     return {
         "physics": {"van_der_waals": vdw, "double_layer": edl, "adsorption": True,
-                    "H0": Note(0.002, "adsorbed once h/a <= H0 (SPEC 8)")},
+                    "H0": Note(0.002, "adsorbed once h/a <= H0 (physics.md, Adsorption and surface coverage)")},
         "colloidal": {
-            "#": "SPEC 10: latex in NaCl on glass.",
+            "#": "physics.md, Material properties: latex in NaCl on glass.",
             "hamaker": Note(HAMAKER, "J"), "wavelength": Note(1e-7, "m"),
             "concentration": Note(molar, "mol/L NaCl"),
-            "zeta_particle": Note(zp, "V (SPEC 10 table)"), "zeta_wall": Note(zw, "V (SPEC 10 table)"),
+            "zeta_particle": Note(zp, "V (physics.md, Material properties)"), "zeta_wall": Note(zw, "V (physics.md, Material properties)"),
             "valence": 1, "T": 298.15, "eps_r": 78.5,
             "cutoff": Note(10.0, "force evaluated for 0 < h < 10 d"),
-            "force_limit": Note(1e-9, "N, |F| clip (SPEC 3)"),
+            "force_limit": Note(1e-9, "N, |F| clip (physics.md, Cutoff and force limit)"),
         },
     }
 
 
 # --------------------------------------------------------------------------
-# SPEC 11.1: wall collision
+# Wall collision (physics.md, Verification: wall collision)
 # --------------------------------------------------------------------------
 
 WALL_PAIRS = ((1, 0, "reflection at 45 degrees"), (0, 1, "capture"),
@@ -162,7 +162,7 @@ WALL_PAIRS = ((1, 0, "reflection at 45 degrees"), (0, 1, "capture"),
 def wall_collision(e: int, mu: int, expect: str) -> Case:
     d, speed = 10e-6, 0.01
     scene = {
-        "description": f"SPEC 11.1 wall collision, e = {e}, mu = {mu}: expect {expect}",
+        "description": f"Wall collision, e = {e}, mu = {mu}: expect {expect}",
         **closed_box(1e-3, 5),
         "fluid": {
             "#": f"Drag negligible: with rho = {NEAR_VACUUM_RHO} kg/m^3 the relaxation time\n"
@@ -175,14 +175,14 @@ def wall_collision(e: int, mu: int, expect: str) -> Case:
                       "position": [0.3e-3, 0.5e-3, 0.3e-3], "diameter": d,
                       "velocity": [speed, 0.0, -speed]}],
         },
-        "walls": {"#": "SPEC 4, Eqs. 4.46 and 4.48", "e": float(e), "mu": float(mu)},
+        "walls": {"#": "physics.md, Wall collisions, Eqs. 4.46 and 4.48", "e": float(e), "mu": float(mu)},
         "run": {"dt": 1e-4, "end_time": 0.05, "write_interval": Note(10, "time steps")},
     }
-    return Case(f"wall_e{e}_mu{mu}", f"Wall collision (SPEC 11.1): e = {e}, mu = {mu}.", scene)
+    return Case(f"wall_e{e}_mu{mu}", f"Wall collision (physics.md, Verification: wall collision): e = {e}, mu = {mu}.", scene)
 
 
 # --------------------------------------------------------------------------
-# SPEC 11.2: particle collision
+# Particle collision (physics.md, Verification: particle collision)
 # --------------------------------------------------------------------------
 
 
@@ -192,7 +192,7 @@ def particle_collision(offset: bool) -> Case:
     c = side / 2
     kind = "offset (touching at 45 degrees)" if offset else "head-on"
     scene = {
-        "description": f"SPEC 11.2 particle collision, {kind}: momentum and kinetic energy before/after",
+        "description": f"Particle collision, {kind}: momentum and kinetic energy before/after",
         **closed_box(side, 5),
         "fluid": {
             "#": f"Drag negligible: rho = {NEAR_VACUUM_RHO} kg/m^3 gives a relaxation time of\n"
@@ -206,15 +206,15 @@ def particle_collision(offset: bool) -> Case:
                 {"position": [c + dx / 2, c, c - gap / 2], "diameter": d, "velocity": [0.0, 0.0, 0.05]},
             ],
         },
-        "physics": {"collision": Note("hardSphere", "SPEC 5")},
+        "physics": {"collision": Note("hardSphere", "physics.md, Particle collisions")},
         "run": {"#": "5 nm per particle per step: 0.5 % of d.",
                 "dt": 1e-7, "end_time": 6e-5, "write_interval": Note(10, "time steps")},
     }
-    return Case(f"pcoll_{'offset' if offset else 'headon'}", f"Particle collision (SPEC 11.2): {kind}.", scene)
+    return Case(f"pcoll_{'offset' if offset else 'headon'}", f"Particle collision (physics.md, Verification: particle collision): {kind}.", scene)
 
 
 # --------------------------------------------------------------------------
-# SPEC 11.3: drag
+# Drag (physics.md, Verification: drag)
 # --------------------------------------------------------------------------
 
 DRAG_DIAMETERS = {"d0p1um": 0.1e-6, "d1um": 1e-6, "d10um": 10e-6}
@@ -227,7 +227,7 @@ def drag(label: str, d: float, cells: int) -> Case:
     ut = d**2 * 9.81 * (2650 / 1050 - 1) / (18 * NU)  # Eq. 6.4
     tau = 2650 * d**2 / (18 * 1050 * NU)
     scene = {
-        "description": f"SPEC 11.3 drag, d = {d:g} m, mesh {cells}^3: terminal velocity vs Stokes {ut:.6g} m/s",
+        "description": f"Drag, d = {d:g} m, mesh {cells}^3: terminal velocity vs Stokes {ut:.6g} m/s",
         **closed_box(side, cells),
         "fluid": {"#": "Table 6.3 properties.", "nu": NU, "rho": 1050.0, "gravity": [0.0, 0.0, -9.81]},
         "particles": {
@@ -235,25 +235,25 @@ def drag(label: str, d: float, cells: int) -> Case:
             "list": [{"#": f"Released at rest at the centre, offset by {off:g} m so it never starts on a cell face.",
                       "position": [side / 2 + off] * 3, "diameter": d, "velocity": [0.0, 0.0, 0.0]}],
         },
-        "physics": {"#": "Two-way coupling: the particle's drag acts back on the fluid (SPEC 6), the mesh-dependent part.",
+        "physics": {"#": "Two-way coupling: the particle's drag acts back on the fluid (physics.md, Two-way coupling), the mesh-dependent part.",
                     "coupling": "twoWay"},
         "run": {"#": f"Relaxation time {tau:.3g} s; Eq. 4.7 is implicit in drag, so dt may exceed it.\n"
                      "1000 steps: terminal velocity long reached.",
                 "dt": 1e-5, "end_time": 0.01, "write_interval": Note(100, "time steps")},
     }
-    return Case(f"drag_{label}_m{cells}", f"Drag (SPEC 11.3): d = {d:g} m on a {cells}^3 mesh.", scene)
+    return Case(f"drag_{label}_m{cells}", f"Drag (physics.md, Verification: drag): d = {d:g} m on a {cells}^3 mesh.", scene)
 
 
 # --------------------------------------------------------------------------
-# SPEC 11.4: colloidal capture
+# Colloidal capture (physics.md, Verification: colloidal capture)
 # --------------------------------------------------------------------------
 
 VDW = ("Gregory", "SchenkelKitchener", "Czarnecki")
 EDL = ("constantCharge", "constantPotential", "LSA")
 # Time step per concentration.  Forces are explicit in Eq. 4.7, so dt must
 # resolve the stiffness k = -dF/dh at the resting separation h*: the
-# overdamped update is stable while dt < 2 * 3 pi mu d / k.  With the SPEC 10
-# properties that limit is 8.1e-5 .. 1.0e-4 s at 0.01 M (h* ~ 20 nm) and
+# overdamped update is stable while dt < 2 * 3 pi mu d / k.  With the properties of physics.md, Material properties
+# that limit is 8.1e-5 .. 1.0e-4 s at 0.01 M (h* ~ 20 nm) and
 # 1.6e-2 .. 2.2e-2 s at 0.001 M (h* ~ 96 nm), over the 9 model pairs; at
 # 0.1 M there is no barrier and the particle is captured.  Each dt is at most
 # half its limit; the particle settles (or is captured) within ~6 s.
@@ -264,7 +264,7 @@ def capture(vdw: str, edl: str, molar: float) -> Case:
     d, side = 1e-6, 20e-6
     dt = CAPTURE_DT[molar]
     scene = {
-        "description": f"SPEC 11.4 colloidal capture, {vdw} + {edl}, {molar} M NaCl: resting separation vs SPEC 3.4",
+        "description": f"Colloidal capture, {vdw} + {edl}, {molar} M NaCl: resting separation vs physics.md, Equilibrium separation",
         **closed_box(side, 5),
         "fluid": {"nu": NU, "rho": RHO_WATER, "gravity": Note([0.0, 0.0, -9.81], "into the bottom wall (z = 0)")},
         "particles": {
@@ -278,16 +278,16 @@ def capture(vdw: str, edl: str, molar: float) -> Case:
                 "dt": dt, "end_time": 8.0, "write_control": "runTime", "write_interval": Note(0.25, "s")},
     }
     name = f"capture_{vdw}_{edl}_{MOLAR_NAME[molar]}"
-    return Case(name, f"Colloidal capture (SPEC 11.4): {vdw} + {edl} at {molar} M.", scene)
+    return Case(name, f"Colloidal capture (physics.md, Verification: colloidal capture): {vdw} + {edl} at {molar} M.", scene)
 
 
 # --------------------------------------------------------------------------
-# SPEC 11.5 / 11.6: microchannel
+# Microchannel (physics.md, Verification: microchannel stability; Verification: deposition)
 # --------------------------------------------------------------------------
 
 CHANNEL = (10e-3, 0.3e-3, 1e-3)  # length x, gap y (walls), width z (cyclic)
 INLET_SPEED = 0.02  # m/s, see the comment written into each scene
-MICRO_CASES = {  # SPEC 11.5 table: VdW, EDL, dt, ppts
+MICRO_CASES = {  # the table of physics.md, Verification: microchannel stability: VdW, EDL, dt, ppts
     1: ("Gregory", "LSA", 1e-4, 2), 2: ("Gregory", "LSA", 2e-4, 2),
     3: ("Gregory", "LSA", 1e-4, 4), 4: ("Gregory", "LSA", 2e-4, 4),
     5: ("Gregory", "constantPotential", 1e-4, 2), 6: ("Gregory", "constantCharge", 1e-4, 2),
@@ -298,7 +298,7 @@ INLET_NOTE = (
     f"{INLET_SPEED * CHANNEL[1] / NU:.2g}: laminar; the\n"
     "profile is parabolic within ~0.1 mm.  Transit of the 10 mm: 0.33 s on the centreline (1.5 U),\n"
     "0.93 s at 10 % of the gap from a wall, so injected particles cross well within the 2.5 s run\n"
-    "and thousands stay in the domain (SPEC 11.5)."
+    "and thousands stay in the domain (physics.md, Verification: microchannel stability)."
 )
 
 
@@ -306,7 +306,7 @@ def channel_base(d: float) -> dict[str, Any]:
     clear = d / 2 + 0.1e-6  # injection box keeps every surface 0.1 um off the walls
     L, H, W = CHANNEL
     return {
-        "geometry": {"#": "SPEC 11.5: inlet x = 0, outlet x = 10 mm, walls bottom y = 0 / top y = 0.3 mm,\n"
+        "geometry": {"#": "physics.md, Verification: microchannel stability: inlet x = 0, outlet x = 10 mm, walls bottom y = 0 / top y = 0.3 mm,\n"
                           "cyclic side planes z = 0 / z = 1 mm.",
                      "kind": "channel", "lengths": [L, H, W]},
         "mesh": {"#": "100 um along x, 25 um across the gap: Courant number <= 0.06 at dt = 2e-4 s.",
@@ -327,29 +327,29 @@ def channel_base(d: float) -> dict[str, Any]:
 def microchannel(number: int) -> Case:
     vdw, edl, dt, ppts = MICRO_CASES[number]
     scene = channel_base(1e-6)
-    scene["description"] = f"SPEC 11.5 microchannel case {number}: {vdw} + {edl}, dt = {dt:g} s, {ppts} particles per step"
+    scene["description"] = f"Microchannel case {number}: {vdw} + {edl}, dt = {dt:g} s, {ppts} particles per step"
     scene["injection"].update({"model": "perStep", "start": 0.0, "end": 2.5,
                                "count_mean": Note(float(ppts), "particles per time step (ppts)"),
                                "count_variance": Note(float(ppts), "Poisson-like spread")})
     _move_first(scene["injection"], ("#", "model", "start", "end"))
     merge(scene, colloidal(vdw, edl, 0.001))
-    scene["colloidal"]["#"] = ("SPEC 10 properties at 0.001 M NaCl: the resting separation (~96 nm) is then\n"
+    scene["colloidal"]["#"] = ("The properties of physics.md, Material properties, at 0.001 M NaCl: the resting separation (~96 nm) is then\n"
                                "resolved by dt = 1e-4 and 2e-4 s (stable below ~0.01 s; at 0.01 M it would need < 5e-5 s).")
     scene["run"] = {"dt": dt, "end_time": 2.5, "write_control": "runTime", "write_interval": Note(0.1, "s")}
-    return Case(f"micro{number}", f"Microchannel stability (SPEC 11.5), case {number}.", _order(scene))
+    return Case(f"micro{number}", f"Microchannel stability (physics.md, Verification: microchannel stability), case {number}.", _order(scene))
 
 
 def deposition() -> Case:
     scene = channel_base(0.5e-6)
-    scene["description"] = "SPEC 11.6 deposition: d = 0.5 um, 60,000 particles/s, Gregory + LSA: surface coverage theta(t)"
+    scene["description"] = "Deposition: d = 0.5 um, 60,000 particles/s, Gregory + LSA: surface coverage theta(t)"
     scene["injection"].update({"model": "poisson", "start": 0.0, "end": 2.5,
                                "rate": Note(60000.0, "particles per second")})
     _move_first(scene["injection"], ("#", "model", "start", "end"))
     merge(scene, colloidal("Gregory", "LSA", 0.1))
-    scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (SPEC 3.4), so particles that reach the wall deposit:\n"
+    scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (physics.md, Equilibrium separation), so particles that reach the wall deposit:\n"
                                "the favourable conditions of Unni & Yang (2005), where theta(t) is close to linear.")
     scene["run"] = {"dt": 1e-4, "end_time": 2.5, "write_control": "runTime", "write_interval": Note(0.1, "s")}
-    return Case("deposition", "Deposition and surface coverage (SPEC 11.6).", _order(scene))
+    return Case("deposition", "Deposition and surface coverage (physics.md, Verification: deposition).", _order(scene))
 
 
 # --------------------------------------------------------------------------
@@ -399,7 +399,7 @@ def deposition_long() -> Case:
                         "coupling": "twoWay", "brownian": True, "wall_hydrodynamics": "Brenner",
                         "brownian_bridge": True, "sub_step_scale": "force"}
     merge(scene, colloidal("Gregory", "LSA", 0.1))
-    scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (SPEC 3.4), so particles that reach the wall deposit:\n"
+    scene["colloidal"]["#"] = ("0.1 M NaCl: no energy barrier (physics.md, Equilibrium separation), so particles that reach the wall deposit:\n"
                                "the favourable conditions of Unni & Yang (2005), where theta(t) is close to linear.")
     scene["run"] = {"#": ("dt = 20 ms: the near-wall sub-steps resolve the DLVO range, Brownian kicks and the "
                           "hindered mobilities\n(sub_step_scale = \"force\": a drift step moves at most a tenth of "
@@ -412,7 +412,7 @@ def deposition_long() -> Case:
 
 
 # --------------------------------------------------------------------------
-# Issue 9.4: deposition of Brownian particles against the Leveque solution
+# Deposition of Brownian particles against the Leveque solution
 # --------------------------------------------------------------------------
 
 LEVEQUE_D = 0.1e-6  # particle diameter [m]
@@ -436,7 +436,7 @@ def leveque() -> Case:
     kick = math.sqrt(2 * D * LEVEQUE_DT)
     transit = L / (gam * delta[1.0])
     scene = {
-        "description": "Issue 9.4: Brownian deposition on a perfectly absorbing wall in a frozen Poiseuille flow "
+        "description": "Brownian deposition on a perfectly absorbing wall in a frozen Poiseuille flow "
                        "against the Leveque solution",
         "seed": 1,
         "geometry": {"#": (f"Channel: inlet x = {-E * 1e3:g} mm, injection plane x = 0, outlet x = L = {L * 1e3:g} mm "
@@ -446,7 +446,7 @@ def leveque() -> Case:
         "mesh": {"#": ("2 um across the gap (the cellPoint interpolation of the profile is linear in each cell: the "
                        "wall shear\nrate is exact to ~0.5 %); the flow does not change along x, x = 0 lies inside a cell."),
                  "cells": [12, 150, 1]},
-        "fluid": {"#": (f"Water (SPEC 10). Mean velocity U = gamma G/6 = {U * 1e3:g} mm/s: wall shear rate gamma = "
+        "fluid": {"#": (f"Water (physics.md, Material properties). Mean velocity U = gamma G/6 = {U * 1e3:g} mm/s: wall shear rate gamma = "
                         f"{gam:g} 1/s; Re = {U * G / NU:.2g}."),
                   "nu": NU, "rho": RHO_WATER, "gravity": Note([0.0, 0.0, 0.0], "off"),
                   "inlet_velocity": Note(U, "m/s: the mean of the Poiseuille profile"),
@@ -473,7 +473,7 @@ def leveque() -> Case:
                 "dt": LEVEQUE_DT, "end_time": LEVEQUE_END, "write_control": "runTime",
                 "write_interval": Note(LEVEQUE_WRITE, "s")},
     }
-    return Case("leveque", "Deposition against the Leveque solution (issue 9.4).", scene)
+    return Case("leveque", "Deposition against the Leveque solution.", scene)
 
 
 def merge(scene: dict[str, Any], extra: dict[str, Any]) -> None:

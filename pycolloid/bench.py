@@ -1,6 +1,6 @@
-"""`pycolloid bench`: the cost of colloidalFoam's particles beside OpenFOAM's stock tracker (issue 8).
+"""`pycolloid bench`: the cost of colloidalFoam's particles beside OpenFOAM's stock tracker.
 
-The scene is microchannel case 1 (SPEC 11.5, ``cases/micro1``) with its
+The scene is microchannel case 1 (physics.md, Verification: microchannel stability, ``cases/micro1``) with its
 injection replaced by N particles seeded directly, uniformly in the first
 half of the channel, moving with a frozen Poiseuille flow (the fluid solve
 is not what is measured: ``solveFluid false``; its cost per step is

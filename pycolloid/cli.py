@@ -139,7 +139,7 @@ def forces(out_dir: Path) -> None:
 
 
 # --------------------------------------------------------------------------- #
-# Running and results (issue 5): thin wrappers over pycolloid.run, .export, .plot
+# Running and results: thin wrappers over pycolloid.run, .export, .plot
 
 
 @main.command()
@@ -251,7 +251,7 @@ def summary(case_dir: Path, as_json: bool) -> None:
 
 
 # --------------------------------------------------------------------------- #
-# Verification (issue 6): a thin wrapper over pycolloid.verify
+# Verification: a thin wrapper over pycolloid.verify
 
 
 @main.command()
@@ -267,8 +267,8 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
     """Rerun the verification experiments against theory and write a report.
 
     EXPERIMENTS: any of wall_collision, particle_collision, drag, capture,
-    microchannel, deposition (SPEC 11), wall_hydrodynamics (issue 10),
-    leveque (issue 9), studies (issue 7); default: all.  Exit code 1 when a
+    microchannel, deposition (physics.md, Verification cases), wall_hydrodynamics,
+    leveque, studies; default: all.  Exit code 1 when a
     required check fails.
     """
     from pycolloid.verify import run_experiments
@@ -284,7 +284,7 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
 
 
 # --------------------------------------------------------------------------- #
-# Speed-accuracy studies (issue 7): a thin wrapper over pycolloid.study
+# Speed-accuracy studies: a thin wrapper over pycolloid.study
 
 
 @main.command()
@@ -365,7 +365,7 @@ def _is_study(path: Path) -> bool:
 
 
 # --------------------------------------------------------------------------- #
-# Benchmark (issue 8): a thin wrapper over pycolloid.bench
+# Benchmark: a thin wrapper over pycolloid.bench
 
 
 @main.command()

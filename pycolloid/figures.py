@@ -1,7 +1,7 @@
 """Force and energy curves of the DLVO models, like the thesis's Figs 4.1, 4.2, 4.4 and 4.5.
 
 A 1 um polystyrene latex sphere near a silica/glass wall in NaCl, with the
-SPEC 10 properties. Uses matplotlib's Agg canvas directly (no pyplot state,
+properties of physics.md, Material properties. Uses matplotlib's Agg canvas directly (no pyplot state,
 no display needed).
 """
 
@@ -49,8 +49,8 @@ def plot_force_curves(
 
     1. Van der Waals forces (Eqs. 4.21, 4.25, 4.27), 2. double-layer forces
     (Eqs. 4.33, 4.36, 4.38), 3. total energies in k_B T for the nine model
-    pairs, 4. net force including gravity (SPEC 3.4) with the resting
-    separations marked. SPEC 10 properties; zeta potentials from its table.
+    pairs, 4. net force including gravity (physics.md, Equilibrium separation) with the resting
+    separations marked. The properties of physics.md, Material properties; zeta potentials from its table.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -218,7 +218,7 @@ def plot_wall_hydrodynamics(out_dir: str | Path, *, dpi: int = 120) -> Path:
         label=r"$f^*$ vs GCB table",
     )
     err.axhline(5e-3, color="k", lw=0.7, ls=":")
-    err.text(1.2e-3, 5.6e-3, "issue 10: 0.5 %", fontsize=7)
+    err.text(1.2e-3, 5.6e-3, "Required: 0.5 %", fontsize=7)
     err.set_ylim(1e-7, 3e-2)
     err.set_xlabel("gap over radius  h/a")
     err.set_ylabel("relative error")

@@ -97,7 +97,7 @@ def colloidal_dict(
 ) -> dict[str, Any]:
     """The `colloidal` block of particleProperties (docs/particleProperties.md).
 
-    Zeta potentials left as None come from the SPEC 10 table for the
+    Zeta potentials left as None come from the table of physics.md, Material properties for the
     concentration; cutoff is in particle diameters; force_limit None: the
     solver's default (the force held at its 0.1 nm value below 0.1 nm).
     hydrophobic: ``none | exponential | powerLaw | doubleExponential`` with

@@ -8,7 +8,7 @@
   in the wall's plane, drawn to scale (radius d/2).
 - ``counts.png``: particles in the domain and adsorbed over time (the
   postProcessing table when the case has one, else the write times) and the
-  surface coverage θ = Σ π a² / wall area per wall (SPEC 8).
+  surface coverage θ = Σ π a² / wall area per wall (physics.md, Adsorption and surface coverage).
 """
 
 from __future__ import annotations

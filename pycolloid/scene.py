@@ -8,7 +8,7 @@ anything is written and report every problem of the scene in one
 accepted.  The format is documented with an annotated example in
 docs/scenes.md.
 
-Section numbers ("SPEC 4") refer to shared/SPEC.md.
+Physics citations ("physics.md, Wall collisions") name sections of docs/physics.md.
 """
 
 from __future__ import annotations
@@ -57,18 +57,18 @@ __all__ = [
 ]
 
 # Model words exactly as colloidalFoam reads them (docs/particleProperties.md).
-VAN_DER_WAALS_MODELS = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")  # SPEC 3.1
-DOUBLE_LAYER_MODELS = ("none", "constantCharge", "constantPotential", "LSA")  # SPEC 3.2
-COLLISION_MODELS = ("none", "hardSphere")  # SPEC 5
-COUPLING_MODELS = ("oneWay", "twoWay")  # SPEC 6
+VAN_DER_WAALS_MODELS = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")  # physics.md, Van der Waals
+DOUBLE_LAYER_MODELS = ("none", "constantCharge", "constantPotential", "LSA")  # physics.md, Electric double layer
+COLLISION_MODELS = ("none", "hardSphere")  # physics.md, Particle collisions
+COUPLING_MODELS = ("oneWay", "twoWay")  # physics.md, Two-way coupling
 #: Correction of a two-way coupled particle's own disturbance of the fluid velocity (coupling selfInducedVelocity)
 SELF_INDUCED_VELOCITY_METHODS = ("discreteGreen", "none")
-WALL_HYDRODYNAMICS_MODELS = ("none", "Brenner")  # issue 10
-HYDROPHOBIC_MODELS = ("none", "exponential", "powerLaw", "doubleExponential")  # SPEC 9
+WALL_HYDRODYNAMICS_MODELS = ("none", "Brenner")
+HYDROPHOBIC_MODELS = ("none", "exponential", "powerLaw", "doubleExponential")  # physics.md, Hydrophobic force
 #: Constants each hydrophobic model needs, as [colloidal] keys hydrophobic_<name> (physics.hydrophobic_force).
 HYDROPHOBIC_CONSTANTS = {"none": (), "exponential": ("C0", "D0"), "powerLaw": ("K",),
                          "doubleExponential": ("C1", "D1", "C2", "D2")}
-INJECTION_MODELS = ("none", "perStep", "poisson")  # SPEC 7
+INJECTION_MODELS = ("none", "perStep", "poisson")  # physics.md, Injection
 PATCH_ROLES = ("wall", "inlet", "outlet", "cyclic")
 WRITE_CONTROLS = ("timeStep", "runTime")
 WRITE_FORMATS = ("ascii", "binary")
@@ -155,7 +155,7 @@ class Mesh:
 
 @dataclass(frozen=True)
 class Fluid:
-    nu: float  # kinematic viscosity [m^2/s] (SPEC 1)
+    nu: float  # kinematic viscosity [m^2/s] (physics.md, Fluid)
     rho: float  # density [kg/m^3]
     gravity: Vec3  # [m/s^2]
     inlet_velocity: Vec3 | None  # fixedValue on every inlet patch
@@ -183,7 +183,7 @@ class Particles:
 
 @dataclass(frozen=True)
 class Injection:
-    """SPEC 7; keys map one to one onto particleProperties' injection block."""
+    """physics.md, Injection; keys map one to one onto particleProperties' injection block."""
 
     model: str
     start: float
@@ -206,8 +206,8 @@ class Injection:
 
 @dataclass(frozen=True)
 class Walls:
-    e: float  # normal restitution (SPEC 4, Eq. 4.46)
-    mu: float  # tangential damping (SPEC 4, Eq. 4.48)
+    e: float  # normal restitution (physics.md, Wall collisions, Eq. 4.46)
+    mu: float  # tangential damping (physics.md, Wall collisions, Eq. 4.48)
 
 
 @dataclass(frozen=True)
@@ -217,13 +217,13 @@ class Physics:
     collision: str
     coupling: str
     adsorption: bool
-    H0: float  # adsorbed once h/a <= H0 (SPEC 8)
-    sub_stepping: bool = True  # near-wall sub-steps + implicit colloidal force (issue 7)
-    brownian: bool = False  # Brownian motion (SPEC 9), seeded from the scene's seed
-    wall_hydrodynamics: str = "none"  # hindered drag and diffusion near walls (issue 10)
+    H0: float  # adsorbed once h/a <= H0 (physics.md, Adsorption and surface coverage)
+    sub_stepping: bool = True  # near-wall sub-steps + implicit colloidal force
+    brownian: bool = False  # Brownian motion (physics.md, Brownian motion), seeded from the scene's seed
+    wall_hydrodynamics: str = "none"  # hindered drag and diffusion near walls
     wall_hydrodynamics_cutoff: float = 100.0  # corrections for h/a below this
-    hydrophobic: str = "none"  # hydrophobic force model (SPEC 9)
-    particle_particle: bool = False  # colloidal forces between particles too (SPEC 3.3, 9)
+    hydrophobic: str = "none"  # hydrophobic force model (physics.md, Hydrophobic force)
+    particle_particle: bool = False  # colloidal forces between particles too (physics.md, Sphere-sphere forces)
     self_induced_velocity: str = "discreteGreen"  # two-way coupling: the particle's own disturbance removed
     brownian_bridge: bool = False  # Brownian-bridge capture test per near-wall sub-step (brownian bridge)
     #: The sub-steps' displacement length: "decay" (the models' decay length) or "force" (the larger of it and
@@ -237,7 +237,7 @@ class Physics:
 
 @dataclass(frozen=True)
 class Colloidal:
-    """DLVO properties (SPEC 3); unused ones keep their defaults."""
+    """DLVO properties (physics.md, Colloidal forces at a wall); unused ones keep their defaults."""
 
     hamaker: float
     wavelength: float
@@ -643,7 +643,7 @@ def max_particles(scene: Scene) -> float:
             spread = 3 * math.sqrt(inj.count_variance)
             n += (inj.count_mean + spread) * math.ceil(duration / scene.run.dt)
         else:
-            n += inj.rate * duration
+            n += inj.rate * inj.supply_fraction * duration  # only the supply layer's share is injected
     return n
 
 
@@ -976,7 +976,7 @@ def _physics(sec: _Section | None) -> Physics | None:
 COLLOIDAL_KEYS = ("hamaker", "wavelength", "concentration", "valence", "T", "eps_r",
                   "zeta_particle", "zeta_wall", "cutoff", "force_limit",
                   *(f"hydrophobic_{k}" for k in ("C0", "D0", "K", "C1", "D1", "C2", "D2")))
-# Placeholders for the properties of a model that is off (SPEC 10 values).
+# Placeholders for the properties of a model that is off (the values of physics.md, Material properties).
 COLLOIDAL_DEFAULTS = {"hamaker": 0.91e-20, "concentration": 0.01, "zeta_particle": -0.020, "zeta_wall": -0.023}
 ZETA = _Bound(gt=-1.0, lt=1.0)  # volts: |zeta| >= 1 V is surely mV given as V
 
@@ -1347,7 +1347,7 @@ def _report_rows(problems: _Problems, bad: np.ndarray, cloud: _Cloud, key: str, 
 
 
 def _cloud_placement_ok(problems: _Problems, cloud: _Cloud, geometry: Geometry) -> bool:
-    """Centres strictly inside, surfaces clear of every wall (h > 0, SPEC 4), no two particles overlapping (SPEC 5)."""
+    """Centres strictly inside, surfaces clear of every wall (h > 0, physics.md, Wall collisions), no two particles overlapping (physics.md, Particle collisions)."""
     if len(cloud.diameters) == 0:
         return True
     ok = _inside_ok(problems, cloud, geometry)
@@ -1409,7 +1409,7 @@ def _no_overlap_ok(problems: _Problems, cloud: _Cloud) -> bool:
 
 
 # --------------------------------------------------------------------------
-# Injection (SPEC 7)
+# Injection (physics.md, Injection)
 # --------------------------------------------------------------------------
 
 INJECTION_KEYS = ("model", "start", "end", "box_min", "box_max", "count_mean", "count_variance", "rate",

@@ -15,7 +15,7 @@ combination is validated as a scene before anything is written), runs them
 
 Metrics (:data:`METRICS`):
 
-``capture_separation``  h of the last write vs the resting separation h* (SPEC 3.4)
+``capture_separation``  h of the last write vs the resting separation h* (physics.md, Equilibrium separation)
 ``terminal_velocity``   velocity along g at the last write vs Stokes (Eq. 6.4)
 ``deposition_count``    adsorbed particles at the end vs the finest run
 
@@ -283,7 +283,7 @@ class Metric:
 
     name: str
     quantity: str  #: "resting separation h [m]"
-    reference_text: str  #: "direct computation h* (SPEC 3.4)"
+    reference_text: str  #: "direct computation h* (physics.md, Equilibrium separation)"
     measure: Callable[[Path, Scene], float]
     analytic: Callable[[Scene], float] | None = None
 
@@ -315,7 +315,7 @@ def _capture_reference(scene: Scene) -> float:
         concentration=c.concentration, valence=c.valence, T=c.T, eps_r=c.eps_r)
     if h_star is None:
         raise StudyError(f"{scene.source}: metric capture_separation: no resting separation for this scene (no "
-                         "energy barrier: the particle reaches the wall, SPEC 3.4); accepted: a scene with a barrier, "
+                         "energy barrier: the particle reaches the wall, physics.md, Equilibrium separation); accepted: a scene with a barrier, "
                          "e.g. 0.01 or 0.001 M, or another --metric")
     return h_star
 
@@ -341,7 +341,7 @@ def _deposited(case_dir: Path, scene: Scene) -> float:
 
 METRICS: dict[str, Metric] = {
     "capture_separation": Metric("capture_separation", "resting separation h [m]",
-                                 "direct computation h* (SPEC 3.4)", _capture_h, _capture_reference),
+                                 "direct computation h* (physics.md, Equilibrium separation)", _capture_h, _capture_reference),
     "terminal_velocity": Metric("terminal_velocity", "terminal velocity along g [m/s]",
                                 "Stokes u_t (Eq. 6.4)", _velocity_along_g, _stokes),
     "deposition_count": Metric("deposition_count", "adsorbed particles at the end",

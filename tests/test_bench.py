@@ -1,4 +1,4 @@
-"""`pycolloid bench --quick` runs end to end (issue 8) -- no timing is asserted, ever.
+"""`pycolloid bench --quick` runs end to end -- no timing is asserted, ever.
 
 One quick benchmark, serial and on 2 ranks: the JSON report holds every
 configuration (the three meshes, both sizes, the three trackers and the

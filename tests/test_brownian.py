@@ -1,4 +1,4 @@
-"""Brownian motion (SPEC 9, issue 9 item 1): free diffusion with the drag-implicit update.
+"""Brownian motion (physics.md, Brownian motion): free diffusion with the drag-implicit update.
 
 Acceptance: 10,000 particles of d = 1 um diffusing freely (fluid at rest, no
 wall within reach: a 1 mm box of one cell, gravity off) have a mean-square

@@ -98,7 +98,7 @@ def test_shipped_scene_content(name: str) -> None:
     if name.startswith("capture"):
         assert (s.physics.van_der_waals, s.physics.double_layer, s.colloidal.concentration) == (
             "Czarnecki", "constantCharge", 0.01)
-        assert (s.colloidal.zeta_particle, s.colloidal.zeta_wall) == (-0.020, -0.023)  # SPEC 10
+        assert (s.colloidal.zeta_particle, s.colloidal.zeta_wall) == (-0.020, -0.023)  # physics.md, Material properties
         h = s.particles.positions[0, 2] - s.particles.diameters[0] / 2
         assert h == pytest.approx(0.5e-6) and s.fluid.gravity == (0.0, 0.0, -9.81)
     elif name == "micro6":
@@ -374,7 +374,7 @@ def _lattice_cloud(n: int, side: float) -> np.ndarray:
 
 
 def test_100k_particle_case(tmp_path: Path) -> None:
-    """Benchmark, not a timed test: SPEC target < 2 s (about 0.6 s measured on a 2-core machine)."""
+    """Benchmark, not a timed test: target < 2 s (about 0.6 s measured on a 2-core machine)."""
     n = 100_000
     scene = Scene.from_dict({**SMALL, "geometry": {"kind": "box", "lengths": [1e-3] * 3},
                              "fluid": {"nu": 1e-6, "rho": 1000.0},

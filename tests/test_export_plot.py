@@ -95,7 +95,7 @@ def test_plots_are_drawn_and_not_blank(deposition_case: Path, tmp_path: Path) ->
     assert ws[0].axis == 1 and ws[0].area == pytest.approx(LENGTHS[0] * LENGTHS[2])
     series = load_case(deposition_case).series
     assert series is not None and series["bottom_count"][-1] == 100
-    # the solver's coverage is the sum of pi a^2 over the wall's area (SPEC 8)
+    # the solver's coverage is the sum of pi a^2 over the wall's area (physics.md, Adsorption and surface coverage)
     assert series["bottom_coverage"][-1] == pytest.approx(100 * np.pi * 2.5e-6**2 / ws[0].area, rel=1e-12)
 
 

@@ -1,4 +1,4 @@
-"""The extremes of issue 7 (item 3): each run must end without a crash, a NaN or a lost particle.
+"""The extremes of the solver's range: each run must end without a crash, a NaN or a lost particle.
 
 d = 0.1 um at dt = 1e-3 s; 0.1 M (no barrier) against elastic walls at every
 dt of the sweep 1e-6 .. 1e-3 s (no tunnelling through the wall); a particle
@@ -8,7 +8,7 @@ number above 1 (a warning, and the result unchanged); an empty cloud; the
 end time between two writes.  (Overlapping particles at the start are
 refused by scene validation: tests/test_scene_validation.py.)  Also: a
 solved flow that changes reaches the particles, a frozen one is interpolated
-once (issue 8).
+once.
 """
 
 from __future__ import annotations
@@ -29,12 +29,12 @@ from pycolloid.scene import Scene
 
 pytestmark = pytest.mark.solver
 
-SIDE = 20e-6  # closed cube of the capture scenes (SPEC 11.4)
+SIDE = 20e-6  # closed cube of the capture scenes (physics.md, Verification: colloidal capture)
 D = 1e-6
 
 
 def capture(concentration: float = 0.01, d: float = D, gap: float = 0.5e-6, **over: Any) -> dict[str, Any]:
-    """A SPEC 11.4 capture scene: one sphere `gap` above the bottom of a closed 20 um cube, Gregory + LSA."""
+    """A capture scene (physics.md, Verification: colloidal capture): one sphere `gap` above the bottom of a closed 20 um cube, Gregory + LSA."""
     zp, zw = physics.zeta_potentials(concentration)
     scene: dict[str, Any] = {
         "geometry": {"kind": "box", "lengths": [SIDE] * 3},
@@ -83,7 +83,7 @@ def assert_sound(case: Path, n: int, lower: float = 0.0, upper: float = SIDE) ->
 
 
 def test_a_0p1_um_particle_at_dt_1e_3(solver: Path, tmp_path: Path) -> None:
-    """tau_p = 6.5e-10 s, 1.5 million times shorter than dt: still comes to rest at SPEC 3.4's separation."""
+    """tau_p = 6.5e-10 s, 1.5 million times shorter than dt: still comes to rest at the separation of physics.md, Equilibrium separation."""
     d = 0.1e-6
     case = run(capture(d=d, gap=50e-9), tmp_path / "small")
     last = assert_sound(case, 1)[-1]
@@ -94,7 +94,7 @@ def test_a_0p1_um_particle_at_dt_1e_3(solver: Path, tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("dt", [1e-6, 1e-5, 1e-4, 1e-3])
 def test_no_barrier_and_elastic_walls_never_tunnel(solver: Path, tmp_path: Path, dt: float) -> None:
-    """0.1 M: the Van der Waals attraction pulls the sphere onto the wall (no barrier, SPEC 3.4), which
+    """0.1 M: the Van der Waals attraction pulls the sphere onto the wall (no barrier, physics.md, Equilibrium separation), which
     throws it back elastically (e = 1, no adsorption), at 1 mm/s towards the wall to start with."""
     assert physics.resting_separation("Gregory", "LSA", D / 2, concentration=0.1) is None
     scene = capture(0.1, gap=5e-9, walls={"e": 1.0, "mu": 0.0},
@@ -107,7 +107,7 @@ def test_no_barrier_and_elastic_walls_never_tunnel(solver: Path, tmp_path: Path,
 
 def test_a_particle_in_the_range_of_two_walls_in_a_corner(solver: Path, tmp_path: Path) -> None:
     """20 nm from the bottom and from the x = 0 wall (both within the 10 d cutoff): the nearest wall's
-    force (SPEC 3) switches between them; it ends resting on the bottom at the resting separation."""
+    force (physics.md, Colloidal forces at a wall) switches between them; it ends resting on the bottom at the resting separation."""
     scene = capture(gap=20e-9)
     scene["particles"]["list"][0]["position"] = [D / 2 + 20e-9, SIDE / 2, D / 2 + 20e-9]
     last = assert_sound(run(scene, tmp_path / "corner"), 1)[-1]
@@ -225,7 +225,7 @@ def developing_channel(frozen: bool) -> dict[str, Any]:
 
 
 def test_the_particles_see_a_solved_flow_change_and_a_frozen_one_not(solver: Path, tmp_path: Path) -> None:
-    """The cell-to-point interpolation of U is built once for a frozen flow (issue 8) but again every
+    """The cell-to-point interpolation of U is built once for a frozen flow but again every
     step the flow is solved: the fluid at rest at t = 0 starts moving at the first solve, and the
     particle follows it (a stale interpolation of the resting fluid would hold it at rest)."""
     moving = written(run(developing_channel(False), tmp_path / "solved"))[-1]

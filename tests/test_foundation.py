@@ -1,4 +1,4 @@
-"""Foundation acceptance (issue 2): terminal velocity, wall collisions at
+"""Foundation acceptance: terminal velocity, wall collisions at
 surface contact, and clear errors for a broken particleProperties.
 
 Every test writes a real case from a scene and runs the compiled solver.
@@ -45,7 +45,7 @@ def cloud_times(case: Path) -> list[tuple[float, np.ndarray, np.ndarray]]:
 
 
 def box_scene(**over: Any) -> dict[str, Any]:
-    """A closed 1 mm cube of walls, fluid at rest (SPEC 11.3)."""
+    """A closed 1 mm cube of walls, fluid at rest (physics.md, Verification: drag)."""
     scene: dict[str, Any] = {
         "geometry": {"kind": "box", "lengths": [1e-3, 1e-3, 1e-3]},
         "mesh": {"cells": [10, 10, 10]},

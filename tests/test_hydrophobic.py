@@ -1,4 +1,4 @@
-"""Hydrophobic force models (SPEC 9, issue 9 item 3): the third force family of colloidalForces.
+"""Hydrophobic force models (physics.md, Hydrophobic force): the third force family of colloidalForces.
 
 colloidForceTable tabulates the solver's hydrophobic force and energy
 (F_hyd, V_hyd, Fss_hyd) beside the DLVO ones; for the three models alone

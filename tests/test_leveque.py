@@ -1,4 +1,4 @@
-"""Issue 9.4: the Lévêque deposition benchmark and what it added.
+"""The Lévêque deposition benchmark and what it added.
 
 - pycolloid.verify.leveque: its helpers (profile, layer flow, Lévêque
   deposit, the continuum solution of the set-up, capture counting,
@@ -33,7 +33,7 @@ from pycolloid.scene import Scene
 from pycolloid.verify import leveque
 from pycolloid.verify.common import scene_data
 
-QUICK_BUDGET = 180.0  # s: the quick variant on this 2-core machine (issue 9.4: 2-3 minutes)
+QUICK_BUDGET = 180.0  # s: the quick variant on this 2-core machine (2-3 minutes)
 
 
 # --------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""Particle pairs across processor boundaries (issue 8 item 2): collisions and pair forces in parallel.
+"""Particle pairs across processor boundaries: collisions and pair forces in parallel.
 
 Real cases, real solver, serial and on 2 ranks (decomposePar simple 2 x 1 x
 1: the processor boundary is the plane x = L/2).  Each processor receives

@@ -1,4 +1,4 @@
-"""Particle-particle colloidal forces in the solver (SPEC 3.3, 9; issue 9 item 2).
+"""Particle-particle colloidal forces in the solver (physics.md, Sphere-sphere forces).
 
 Real cases, real solver.  Two 1 um spheres, gravity off, in a 40 um box
 whose walls are beyond the 10 d cutoff, start a little inside or outside

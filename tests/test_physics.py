@@ -1,4 +1,4 @@
-"""pycolloid.physics against SPEC.md: identities, reference values, high-precision numerics.
+"""Pycolloid.physics against docs/physics.md: identities, reference values, high-precision numerics.
 
 Fast (no solver). High-precision references use the standard library's
 decimal/fractions, independently of the exponential forms under test.
@@ -117,7 +117,7 @@ def test_double_layer_ordering_at_small_separation() -> None:
     assert cp[0] < 0  # unequal potentials: constant potential turns attractive as h -> 0
 
 
-# --- high-precision numerics (SPEC 3.2) ----------------------------------------------
+# --- high-precision numerics (physics.md, Electric double layer) ----------------------------------------------
 
 
 def _decimal_edl(model: str, x: float, c: float, zp: float, zw: float, a: float) -> tuple[Decimal, Decimal]:
@@ -233,7 +233,7 @@ def test_vdw_near_field_limit() -> None:
         assert p.vdw_force(m, h, A_P) == pytest.approx(-p.HAMAKER_DEFAULT * A_P / (6 * h**2), rel=1e-4)
 
 
-# --- sphere-sphere forms (SPEC 3.3) --------------------------------------------------
+# --- sphere-sphere forms (physics.md, Sphere-sphere forces) --------------------------------------------------
 
 
 def test_sphere_sphere_tends_to_wall_form() -> None:
@@ -286,7 +286,7 @@ def test_colloidal_force_cutoff_and_limit() -> None:
     assert clipped[2] == -1e-9 and clipped[4] == 0.0 and clipped[3] == pytest.approx(expected)
 
 
-# --- equilibrium (SPEC 3.4) ------------------------------------------------------------
+# --- equilibrium (physics.md, Equilibrium separation) ------------------------------------------------------------
 
 
 @pytest.mark.parametrize("vdw,edl", PAIRS)
@@ -357,7 +357,7 @@ def test_force_figures_are_written(tmp_path: Path) -> None:
         assert float(np.var(mpimg.imread(path))) > 0.0
 
 
-# --- two spheres under their mutual DLVO force (SPEC 3.3, issue 9 item 2) -------------------
+# --- two spheres under their mutual DLVO force (physics.md, Sphere-sphere forces) -------------------
 
 
 @pytest.mark.parametrize("concentration", [0.01, 0.001])

@@ -4,7 +4,7 @@ Fast (no solver). The exact Brenner (1961) series is checked against an
 independent 50-digit evaluation of the printed formula with the standard
 library's decimal; the closed forms the solver uses are checked against the
 exact series and the published tables, and the measured maximum errors are
-the bounds asserted here (issue 10 asks for 0.5 % and 1 %).
+the bounds asserted here (the requirement is 0.5 % and 1 %).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from pycolloid.errors import PycolloidError
 
 A_P = 0.5e-6  # 1 um particle
 D_INF = p.stokes_einstein(2 * A_P, nu=p.NU_DEFAULT, rho=p.RHO_DEFAULT)
-X_RANGE = np.geomspace(1e-3, 1e3, 601)  # h/a of issue 10
+X_RANGE = np.geomspace(1e-3, 1e3, 601)  # h/a of the accuracy requirement
 
 
 def brenner_decimal(x: float, digits: int = 50) -> float:
@@ -113,7 +113,7 @@ def test_brenner_series_input_checks() -> None:
 
 def test_wall_drag_normal_within_issue_tolerance_of_the_series() -> None:
     err = np.abs(np.asarray(p.wall_drag_normal(X_RANGE)) / np.asarray(p.brenner_series(X_RANGE)) - 1)
-    assert err.max() < 5e-3  # issue 10
+    assert err.max() < 5e-3
     assert err.max() < 3e-5  # measured 2.64e-5 (at h/a = 0.97)
     # Both asymptotes are exact, so it stays accurate outside the fitted range.
     for x in (1e-7, 1e-6, 1e6):
@@ -163,7 +163,7 @@ ONEILL_EXTRA = [
 def test_wall_drag_parallel_reproduces_tabulated_values() -> None:
     table = np.array(p.GCB_PARALLEL_TABLE)
     err = np.abs(np.asarray(p.wall_drag_parallel(table[:, 0])) / table[:, 1] - 1)
-    assert err.max() < 1e-2  # issue 10
+    assert err.max() < 1e-2
     assert err.max() < 3e-4  # measured 2.4e-4
     extra = np.array(ONEILL_EXTRA)
     err = np.abs(np.asarray(p.wall_drag_parallel(extra[:, 0])) / extra[:, 1] - 1)
@@ -190,7 +190,7 @@ def test_wall_shear_force_factor_reproduces_gcb_table() -> None:
     table = np.array(p.GCB_SHEAR_TABLE)
     f = np.asarray(p.wall_shear_force_factor(table[:, 0] - 1))
     err = np.abs(f / table[:, 1] - 1)
-    assert err.max() < 1e-2  # issue 10
+    assert err.max() < 1e-2
     assert err.max() < 3e-4  # measured 2.2e-4
     assert p.wall_shear_force_factor(0.0) == pytest.approx(1.7005, rel=1e-15)
     for x in (1e3, 1e4):  # far field 1 + (9/16) a/z

@@ -324,7 +324,7 @@ def test_colloidal_properties_of_unused_models_are_not_required() -> None:
 
 
 def test_touching_particles_are_allowed() -> None:
-    # SPEC 5: a collision needs centres closer than (d1 + d2)/2; touching is not an overlap.
+    # physics.md, Particle collisions: a collision needs centres closer than (d1 + d2)/2; touching is not an overlap.
     scene = with_(BASE, particles__list_3__position=[61.5e-6, 20e-6, 20e-6])
     assert len(Scene.from_dict(scene).particles) == 4
 

@@ -1,4 +1,4 @@
-"""Adsorption, the deposition table and particle accounting (SPEC 8, issues 4 and 7).
+"""Adsorption, the deposition table and particle accounting (physics.md, Adsorption and surface coverage).
 
 Particles aimed at known walls adsorb (h/a <= H0) when their surface
 reaches the wall, stay there, and are counted on that wall's patch; the

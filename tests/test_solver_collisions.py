@@ -1,4 +1,4 @@
-"""Hard-sphere particle-particle collisions in the solver (SPEC 5, issue 4).
+"""Hard-sphere particle-particle collisions in the solver (physics.md, Particle collisions).
 
 Real cases, real solver: two-particle collisions conserve momentum and
 kinetic energy to 1e-12; a thousand simultaneous first collisions have
@@ -98,7 +98,7 @@ def momentum_energy(state: dict[str, np.ndarray]) -> tuple[np.ndarray, float, fl
 def test_two_particle_collision_conserves_momentum_and_energy(
     solver: Path, tmp_path: Path, offset: float, d2: float
 ) -> None:
-    """SPEC 11.2: velocities -+0.05 z, head on or touching at 45 degrees."""
+    """physics.md, Verification: particle collision: velocities -+0.05 z, head on or touching at 45 degrees."""
     d1, speed, dt = 1e-6, 0.05, 1e-6
     reach = 0.5 * (d1 + d2)
     c = 2.5e-5  # box centre

@@ -1,4 +1,4 @@
-"""Two-way momentum coupling in the solver (SPEC 6, issue 4).
+"""Two-way momentum coupling in the solver (physics.md, Two-way coupling).
 
 A box periodic in all three directions (cyclic patches), gravity off,
 particles launched through water at rest: with `twoWay` the fluid gains the

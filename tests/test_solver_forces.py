@@ -1,8 +1,8 @@
-"""The compiled solver's DLVO forces against pycolloid.physics (issue 4, first acceptance bullet).
+"""The compiled solver's DLVO forces against pycolloid.physics.
 
 colloidForceTable evaluates particleProperties' `colloidal` dictionary with
-the C++ code the cloud uses; for all 9 VdW x EDL pairs and the 3 SPEC 10
-concentrations (zeta potentials from its table, A = 0.91e-20 J,
+the C++ code the cloud uses; for all 9 VdW x EDL pairs and the 3
+concentrations of physics.md, Material properties (zeta potentials from its table, A = 0.91e-20 J,
 lambda = 100 nm, T and eps_r defaults) every force, energy and sphere-sphere
 force equals the NumPy twin to 1e-12 relative for h = 0.1 nm .. 10 um.
 Where a double-layer value underflows (kappa h of hundreds to thousands),
@@ -180,7 +180,7 @@ def test_unknown_model_name_is_refused_with_valid_names(
 
 
 def test_czarnecki_has_no_sphere_sphere_form(solver: Path, tmp_path: Path) -> None:
-    """As physics.vdw_force_sphere_sphere, which raises for Czarnecki (SPEC 3.3)."""
+    """As physics.vdw_force_sphere_sphere, which raises for Czarnecki (physics.md, Sphere-sphere forces)."""
     case = ft.write_table_case(tmp_path / "cz", ft.colloidal_dict("Czarnecki", "LSA"))
     with pytest.raises(SolverError, match="sphere-half-space"):
         ft.force_table(case, H, D, D2)

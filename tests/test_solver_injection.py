@@ -1,4 +1,4 @@
-"""Injection in the solver (SPEC 7, issue 4).
+"""Injection in the solver (physics.md, Injection).
 
 perStep over 10,000 steps: the mean count per step and the mean diameter
 match their inputs within 3 standard errors.  poisson: the same rate at

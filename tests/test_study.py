@@ -1,4 +1,4 @@
-"""Speed-accuracy studies (issue 7): key paths, --vary parsing, refused keys, and a tiny study end to end."""
+"""Speed-accuracy studies: key paths, --vary parsing, refused keys, and a tiny study end to end."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
-"""Near-wall sub-stepping and the implicit colloidal force (issue 7, item 2).
+"""Near-wall sub-stepping and the implicit colloidal force.
 
-The shipped capture scenes (SPEC 11.4) settle a 1 um latex sphere onto a
-wall under gravity; it must come to rest at the separation of SPEC 3.4
+The shipped capture scenes (physics.md, Verification: colloidal capture) settle a 1 um latex sphere onto a
+wall under gravity; it must come to rest at the separation of physics.md, Equilibrium separation
 (`physics.resting_separation`).  With the thesis's explicit force a large dt
 is unstable at 0.01 M (the force stiffness |dF/dh| dt/(3 pi mu d) is about
 10 at dt = 1e-3 s) and the particle falls through the barrier; with
@@ -69,7 +69,7 @@ def resting(data: dict[str, Any]) -> float:
      "capture_SchenkelKitchener_constantPotential_1mM", "capture_Gregory_LSA_1mM"],
 )
 def test_capture_at_dt_1e_3_reaches_the_resting_separation(solver: Path, tmp_path: Path, name: str) -> None:
-    """From 0.5 um: relative error below SPEC's 1e-4 (issue 7 asks < 1e-3) at dt = 1e-3 s."""
+    """From 0.5 um: relative error below 1e-4 (the sub-stepping target is < 1e-3) at dt = 1e-3 s."""
     data = capture_scene(name, 1e-3, 8.0, True)
     h, _, adsorbed = run(data, tmp_path / "case")
     assert not adsorbed
@@ -85,7 +85,7 @@ def test_without_sub_stepping_a_large_dt_falls_through_the_barrier(solver: Path,
 
 def test_sub_stepped_large_dt_is_ten_times_cheaper_at_equal_accuracy(solver: Path, tmp_path: Path) -> None:
     """Released 25 nm from the wall, 2 s: explicit dt = 4e-5 s (the stability limit, cases/generate.py)
-    against sub-stepped dt = 1e-3 s; both reach SPEC's 1e-4, the sub-stepped run for < 1/10 of the CPU time."""
+    against sub-stepped dt = 1e-3 s; both reach 1e-4, the sub-stepped run for < 1/10 of the CPU time."""
     plain = capture_scene("capture_Gregory_LSA_10mM", 4e-5, 2.0, False, gap=25e-9)
     fast = capture_scene("capture_Gregory_LSA_10mM", 1e-3, 2.0, True, gap=25e-9)
     h_ref = resting(plain)

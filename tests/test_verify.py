@@ -1,8 +1,8 @@
-"""The verification suite (issue 6): its analysis functions, the report, and the quick suite run end to end.
+"""The verification suite: its analysis functions, the report, and the quick suite run end to end.
 
-The quick suite (every experiment of SPEC 11, shortened) runs once per
+The quick suite (every experiment of physics.md, Verification cases, shortened) runs once per
 session into a temporary folder; the tests below read its results.  The
-issue's budget for it is 10 minutes on 2 cores.
+suite's budget for it is 10 minutes on 2 cores.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from pycolloid.verify.drag import richardson
 from pycolloid.verify.particle_collision import conservation
 from pycolloid.verify.wall_collision import collide, contact_check
 
-QUICK_BUDGET = 600.0  # s, issue 6
+QUICK_BUDGET = 600.0  # s
 #: The experiments the quick suite runs here: attachment's quick variant (3 minutes) has its own test
 #: (tests/test_attachment.py), which runs it once.
 SUITE = [name for name in EXPERIMENTS if name != "attachment"]
@@ -153,13 +153,13 @@ def _deposition_run(adsorbed: int, rate: float, injected: list[int]) -> dict:
 
 
 def test_deposition_comparison_checks() -> None:
-    r = ExperimentResult("deposition", "Deposition", "SPEC 11.6", "quick")
+    r = ExperimentResult("deposition", "Deposition", "physics.md, Verification: deposition", "quick")
     compare_deposition(r, _deposition_run(2, 1e-7, [0, 5, 9]), _deposition_run(15, 9e-7, [0, 5, 9]))
     checks = {c.name: c for c in r.checks}
     assert checks["Brownian on deposits more than Brownian off"].passed
     assert checks["same seed, same injection: injected count equal at every time step"].passed
     assert r.data["comparison"]["ratio_adsorbed"] == 7.5
-    r = ExperimentResult("deposition", "Deposition", "SPEC 11.6", "quick")
+    r = ExperimentResult("deposition", "Deposition", "physics.md, Verification: deposition", "quick")
     compare_deposition(r, _deposition_run(3, 1e-7, [0, 5, 9]), _deposition_run(3, 2e-7, [0, 6, 9]))
     assert not r.passed and {c.name for c in r.failures()} == {
         "Brownian on deposits more than Brownian off", "same seed, same injection: injected count equal at every time step"}
@@ -180,7 +180,7 @@ def test_scene_data_overrides_and_removes_keys() -> None:
 
 def test_registry_names_every_experiment() -> None:
     spec11 = ["wall_collision", "particle_collision", "drag", "capture", "microchannel", "deposition"]
-    assert list(EXPERIMENTS)[:6] == spec11  # SPEC 11 order, then the issues' experiments
+    assert list(EXPERIMENTS)[:6] == spec11  # the order of physics.md, Verification cases, then the issues' experiments
     assert "wall_hydrodynamics" in EXPERIMENTS
     for name in EXPERIMENTS:
         module = experiment(name)
@@ -201,7 +201,7 @@ def test_unknown_experiment_fails_before_anything_runs(tmp_path: Path) -> None:
 
 
 def test_report_renders_and_merges(tmp_path: Path) -> None:
-    a = ExperimentResult("drag", "Drag", "SPEC 11.3", "quick")
+    a = ExperimentResult("drag", "Drag", "physics.md, Verification: drag", "quick")
     a.check("one", True, 1e-16, "<= 1e-3")
     a.check("two", False, 0.05, "<= 1e-3", "a known limitation", required=False)
     a.tables.append(Table("T", ["x", "y|z"], [[1.5, "a|b"]]))
@@ -209,7 +209,7 @@ def test_report_renders_and_merges(tmp_path: Path) -> None:
     a.data["bad"] = math.nan
     assert a.passed
     report_module.write(tmp_path, [a])
-    b = ExperimentResult("capture", "Capture", "SPEC 11.4", "quick")
+    b = ExperimentResult("capture", "Capture", "physics.md, Verification: colloidal capture", "quick")
     b.check("three", False, 2e-3, "<= 1e-4")
     assert not b.passed
     path = report_module.write(tmp_path, [b])
@@ -219,7 +219,7 @@ def test_report_renders_and_merges(tmp_path: Path) -> None:
     assert store["experiments"]["drag"]["data"]["series"][-1] == 4999.0
     assert store["experiments"]["drag"]["data"]["bad"] is None
     text = path.read_text()
-    assert text.index("## Drag") < text.index("## Capture")  # SPEC order
+    assert text.index("## Drag") < text.index("## Capture")  # the order of physics.md, Verification cases
     assert "| PASS |" in text and "**FAIL**" in text and "known limitation, not required" in text
     assert "y\\|z" in text and "a\\|b" in text
     assert ExperimentResult.from_dict(store["experiments"]["capture"]).checks[0].measured == 2e-3

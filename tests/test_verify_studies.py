@@ -1,4 +1,4 @@
-"""Issue 7: the three speed-accuracy studies run by `pycolloid verify studies` and land in the report."""
+"""The three speed-accuracy studies run by `pycolloid verify studies` and land in the report."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Issue 10: `pycolloid verify wall_hydrodynamics` (λ⊥, λ∥ against h/a, settling, barometric) and its report."""
+"""`pycolloid verify wall_hydrodynamics` (λ⊥, λ∥ against h/a, settling, barometric) and its report."""
 
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ def test_wall_hydrodynamics_passes_with_issue10_figures(verified: tuple[Path, Ex
     checks = {c.name: c for c in result.checks}
     for sym in ("λ⊥", "λ∥", "shear factor f*", "dλ⊥/d(h/a)"):
         assert checks[f"solver {sym} = pycolloid.physics"].measured <= 1e-12
-    # Brenner's series: issue 10 asks for 0.5 %; measured 2.6e-5 (at h/a = 0.98)
+    # Brenner's series: the requirement is 0.5 %; measured 2.6e-5 (at h/a = 0.98)
     assert checks["fast λ⊥ (solver) within 0.5 % of Brenner's (1961) exact series over 1e-3 <= h/a <= 1e3"].measured < 3e-5
     lub = result.data["corrections"]["lubrication_perp_deviation"]
     assert lub["0.001"] < 3e-3 and lub["1e-07"] < 1e-6  # lambda_perp h/a -> 1
@@ -45,7 +45,7 @@ def test_wall_hydrodynamics_passes_with_issue10_figures(verified: tuple[Path, Ex
     text = (out / "report.md").read_text()
     assert "## Wall hydrodynamics" in text and "figures/wall_hydrodynamics.png" in text
     entry = json.loads((out / "results.json").read_text())["experiments"]["wall_hydrodynamics"]
-    assert entry["spec"] == "issue 10" and entry["passed"]
+    assert entry["spec"] == "physics.md, Verification: wall hydrodynamics" and entry["passed"]
 
 
 def test_resume_keeps_the_no_drift_case(verified: tuple[Path, ExperimentResult]) -> None:

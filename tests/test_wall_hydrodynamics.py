@@ -1,4 +1,4 @@
-"""Hydrodynamic wall interactions (issue 10): hindered drag and diffusion near a wall.
+"""Hydrodynamic wall interactions: hindered drag and diffusion near a wall.
 
 - The solver's lambda_perp, lambda_par, f* and d lambda_perp/dx (the
   wallHydrodynamicsTable utility, the code the particles use) equal
@@ -64,7 +64,7 @@ def test_solver_corrections_equal_numpy(solver: Path, tmp_path: Path) -> None:
                         (3, physics.wall_shear_force_factor(x)), (4, physics.wall_drag_normal_derivative(x))):
         rel = np.abs(table[:, column] - ref) / np.abs(ref)
         assert rel.max() <= 1e-12, f"column {column}: max relative difference {rel.max():.3g}"
-    # And the closed form the solver uses is within issue 10's 0.5 % of Brenner's series
+    # And the closed form the solver uses is within the required 0.5 % of Brenner's series
     xs = np.geomspace(1e-3, 1e3, 61)
     assert np.abs(physics.wall_drag_normal(xs) / physics.brenner_series(xs) - 1).max() < 5e-3
 

@@ -1,4 +1,4 @@
-"""The wall and neighbour searches of the solver against brute force (issue 8).
+"""The wall and neighbour searches of the solver against brute force.
 
 The wall search (per-cell candidate faces with lower-bound pruning, an
 octree beyond the cell's reach) must give what testing every wall face
@@ -324,7 +324,7 @@ def test_grid_pair_search_collides_the_brute_force_pairs(solver: Path, tmp_path:
 
 @pytest.mark.solver
 def test_putting_the_cloud_in_cell_order_changes_no_result(solver: Path, tmp_path: Path) -> None:
-    """Issue 8: the periodic sort by cell (mesh locality) is invisible -- bit-identical to never sorting.
+    """The periodic sort by cell (mesh locality) is invisible -- bit-identical to never sorting.
 
     Micro1's full physics (Gregory + LSA with sub-stepping, adsorption, hard-sphere collisions, two-way
     coupling source) on 3000 particles seeded in random order, so the first step sorts them.

@@ -1,4 +1,4 @@
-// icoFoam's momentum predictor and PISO loop (SPEC 1, Eq. 4.2)
+// icoFoam's momentum predictor and PISO loop (physics.md, Fluid, Eq. 4.2)
 
 fvVectorMatrix UEqn
 (
@@ -7,8 +7,9 @@ fvVectorMatrix UEqn
   - fvm::laplacian(nu, U)
 );
 
-// SPEC 6: the drag momentum of the particles as the explicit source f of
-// Eq. 4.2, f = sum dP/(rho V dt); in UEqn, so the PISO correctors keep it
+// physics.md, Two-way coupling: the drag momentum of the particles as the
+// explicit source f of Eq. 4.2, f = sum dP/(rho V dt); in UEqn, so the PISO
+// correctors keep it
 if (cloud.coupling().twoWay())
 {
     UEqn -= cloud.momentumSource();

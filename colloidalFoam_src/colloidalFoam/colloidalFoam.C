@@ -7,8 +7,8 @@ Description
     unchanged but for the particles' momentum source under two-way
     coupling) carrying a cloud of colloidal particles under drag, net
     gravity and DLVO wall forces, with wall collisions at surface contact,
-    particle-particle collisions, injection and adsorption.  See SPEC
-    sections 1-8 and docs/particleProperties.md.
+    particle-particle collisions, injection and adsorption.  See docs/physics.md
+    and docs/particleProperties.md.
 
     The fluid solve is skipped when it cannot change the flow: a fluid at
     rest with one-way coupling (`solveFluid auto`, the default), or on
@@ -83,7 +83,7 @@ int main(int argc, char *argv[])
         }
 
         // Particles move through the flow of the previous step: injection,
-        // tracking, collisions, deposition and accounting (SPEC 2-8)
+        // tracking, collisions, deposition and accounting (physics.md)
         // (the flow changes only when it is solved); its CPU seconds, summed
         // over the ranks, are what `pycolloid bench` reads
         const scalar moveCpu = summedCpuSeconds

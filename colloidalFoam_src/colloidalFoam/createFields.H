@@ -12,7 +12,7 @@ IOdictionary transportProperties
     )
 );
 
-// SPEC 1: nu and rho are constants
+// physics.md, Fluid: nu and rho are constants
 dimensionedScalar nu("nu", dimViscosity, transportProperties);
 dimensionedScalar rho("rho", dimDensity, transportProperties);
 
@@ -56,5 +56,5 @@ mesh.setFluxRequired(p.name());
 Info<< "Constructing colloid cloud" << endl;
 colloidCloud cloud(mesh, rho.value(), nu.value());
 
-// Issue 7 item 5: skip the fluid solve when it cannot change the flow
+// Skip the fluid solve when it cannot change the flow
 #include "solveFluid.H"

@@ -41,7 +41,7 @@ def stokes_einstein(
     rho: float | None = None,
     T: float = T_DEFAULT,
 ) -> float:
-    """Stokes-Einstein diffusivity D = k_B T / (3 pi mu d) [m^2/s] (SPEC 9).
+    """Stokes-Einstein diffusivity D = k_B T / (3 pi mu d) [m^2/s] (physics.md, Brownian motion).
 
     Give the dynamic viscosity mu [Pa s], or nu [m^2/s] and rho [kg/m^3]
     (mu = nu rho). About 4.85e-13 m^2/s for d = 1 um in water at 298.15 K
@@ -60,7 +60,7 @@ def stokes_einstein(
 
 
 def wall_diffusivities(h: ArrayLike, radius: float, D_inf: float) -> tuple[Floats, Floats]:
-    """(D_perp, D_par) = (D_inf/lambda_perp, D_inf/lambda_par) [m^2/s] at gap h [m] (issue 10).
+    """(D_perp, D_par) = (D_inf/lambda_perp, D_inf/lambda_par) [m^2/s] at gap h [m].
 
     lambda from wall_drag_normal and wall_drag_parallel, the solver's closed forms.
     """
@@ -76,7 +76,7 @@ def wall_diffusivity_drift(h: ArrayInput, radius: float, D_inf: float) -> FloatA
 @overload
 def wall_diffusivity_drift(h: ArrayLike, radius: float, D_inf: float) -> Floats: ...
 def wall_diffusivity_drift(h: ArrayLike, radius: float, D_inf: float) -> Floats:
-    """dD_perp/dz [m/s] at gap h [m]: the drift of position-dependent diffusion (issue 10).
+    """dD_perp/dz [m/s] at gap h [m]: the drift of position-dependent diffusion.
 
     dD_perp/dz = -D_inf lambda_perp'(h/a) / (a lambda_perp^2) > 0 (z = h + a, so
     d/dz = d/dh), from wall_drag_normal_derivative. The Ito step of an
@@ -100,7 +100,7 @@ def sedimentation_length(
 ) -> float:
     """k_B T / ((rho_p - rho) V_p g) [m], the decay length of the barometric distribution.
 
-    About 16 um for the d = 1 um latex sphere of SPEC 10 (rho_p = 1050,
+    About 16 um for the d = 1 um latex sphere of physics.md, Material properties (rho_p = 1050,
     rho = 1000); negative for a sphere lighter than the fluid (it creams),
     math.inf when neutrally buoyant or g = 0.
     """
@@ -170,7 +170,7 @@ def barometric_distribution(
     g: float = G_DEFAULT,
     T: float = T_DEFAULT,
 ) -> Floats:
-    """Equilibrium pdf [1/m] of the height z of a Brownian sphere in a closed box (issue 10 acceptance).
+    """Equilibrium pdf [1/m] of the height z of a Brownian sphere in a closed box.
 
     p(z) = exp(-z/l) / (l (1 - exp(-H/l))) on 0 <= z <= H, 0 outside, with
     l = sedimentation_length: the Boltzmann distribution exp(-(rho_p - rho)

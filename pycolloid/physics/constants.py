@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-# --- constants (CODATA 2018, SPEC preamble) ---------------------------------
+# --- constants (CODATA 2018, physics.md, Conventions and constants) ---------------------------------
 
 K_B: float = 1.380649e-23  #: Boltzmann constant [J/K] (exact)
 E_CHARGE: float = 1.602176634e-19  #: elementary charge [C] (exact)
@@ -14,7 +14,7 @@ EPS_R_DEFAULT: float = 78.5  #: relative permittivity of water
 WAVELENGTH_DEFAULT: float = 100e-9  #: retardation wavelength lambda [m]
 VALENCE_DEFAULT: float = 1.0  #: counter-ion valence z
 
-# --- SPEC section 10 property table -----------------------------------------
+# --- physics.md, Material properties property table -----------------------------------------
 
 HAMAKER_DEFAULT: float = 0.91e-20  #: latex-NaCl-glass Hamaker constant [J]
 NU_DEFAULT: float = 0.9e-6  #: kinematic viscosity [m^2/s]
@@ -24,7 +24,7 @@ G_DEFAULT: float = 9.81  #: gravitational acceleration magnitude [m/s^2]
 RADIUS_DEFAULT: float = 0.5e-6  #: particle radius of the 1 um verification particle [m]
 CONCENTRATION_DEFAULT: float = 0.01  #: NaCl molarity [mol/L]
 
-#: NaCl molarity -> (zeta_particle, zeta_wall) [V], SPEC section 10.
+#: NaCl molarity -> (zeta_particle, zeta_wall) [V], physics.md, Material properties.
 ZETA_TABLE: dict[float, tuple[float, float]] = {
     0.1: (-0.014, -0.018),
     0.01: (-0.020, -0.023),

@@ -42,7 +42,7 @@ from pycolloid.physics.constants import (
 
 VDW_MODELS: tuple[str, ...] = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")
 EDL_MODELS: tuple[str, ...] = ("none", "constantCharge", "constantPotential", "LSA")
-#: Czarnecki is a sphere-half-space form: no sphere-sphere counterpart (SPEC 3.3).
+#: Czarnecki is a sphere-half-space form: no sphere-sphere counterpart (physics.md, Sphere-sphere forces).
 VDW_SPHERE_SPHERE_MODELS: tuple[str, ...] = ("none", "Gregory", "SchenkelKitchener")
 
 GREGORY_B: float = 5.32  #: Gregory 1981 retardation constant b (4.19-4.21)
@@ -61,7 +61,7 @@ def debye_kappa(
     T: float = T_DEFAULT,
     eps_r: float = EPS_R_DEFAULT,
 ) -> float:
-    """Debye parameter kappa [1/m] of a symmetric z:z electrolyte (SPEC 3.2).
+    """Debye parameter kappa [1/m] of a symmetric z:z electrolyte (physics.md, Electric double layer).
 
     kappa^2 = 2 e^2 n z^2 / (eps_r eps0 k_B T), n = 1000 c N_A, c in mol/L.
     """
@@ -79,17 +79,17 @@ def debye_length(
     T: float = T_DEFAULT,
     eps_r: float = EPS_R_DEFAULT,
 ) -> float:
-    """Debye length 1/kappa [m] (SPEC 3.2); about 3.04 nm at 0.01 M NaCl."""
+    """Debye length 1/kappa [m] (physics.md, Electric double layer); about 3.04 nm at 0.01 M NaCl."""
     return 1.0 / debye_kappa(concentration, valence, T, eps_r)
 
 
 def reduced_potential(zeta: float, valence: float = VALENCE_DEFAULT, T: float = T_DEFAULT) -> float:
-    """Reduced surface potential y = z e zeta / (k_B T) (SPEC 3.2, Gregory 1975)."""
+    """Reduced surface potential y = z e zeta / (k_B T) (physics.md, Electric double layer, Gregory 1975)."""
     return _positive("valence", valence) * E_CHARGE * _finite("zeta", zeta) / (K_B * _positive("T", T))
 
 
 def zeta_potentials(concentration: float) -> tuple[float, float]:
-    """(zeta_particle, zeta_wall) [V] for NaCl at 0.1, 0.01 or 0.001 M (SPEC 10 table)."""
+    """(zeta_particle, zeta_wall) [V] for NaCl at 0.1, 0.01 or 0.001 M (physics.md, Material properties)."""
     for c, zetas in ZETA_TABLE.items():
         if math.isclose(float(concentration), c, rel_tol=1e-9):
             return zetas
@@ -178,7 +178,7 @@ def _czarnecki_force(h: FloatArray, a: float, A: float, lam: float) -> FloatArra
 
 VdwKernel = Callable[[FloatArray, float, float, float], FloatArray]
 
-#: Model name -> (force, energy) kernels, sphere-plate (SPEC 3.1).
+#: Model name -> (force, energy) kernels, sphere-plate (physics.md, Van der Waals).
 _VDW_WALL: dict[str, tuple[VdwKernel, VdwKernel]] = {
     "none": (lambda h, a, A, lam: np.zeros_like(h), lambda h, a, A, lam: np.zeros_like(h)),
     "Gregory": (_gregory_force, _gregory_energy),
@@ -189,7 +189,7 @@ _VDW_WALL: dict[str, tuple[VdwKernel, VdwKernel]] = {
     "Czarnecki": (_czarnecki_force, _czarnecki_energy),
 }
 
-#: Model name -> (force, energy) kernels, sphere-sphere with reduced radius (SPEC 3.3).
+#: Model name -> (force, energy) kernels, sphere-sphere with reduced radius (physics.md, Sphere-sphere forces).
 _VDW_SPHERE: dict[str, tuple[VdwKernel, VdwKernel]] = {
     "none": _VDW_WALL["none"],
     "Gregory": _VDW_WALL["Gregory"],
@@ -245,7 +245,7 @@ def vdw_force(
     hamaker: float = HAMAKER_DEFAULT,
     wavelength: float = WAVELENGTH_DEFAULT,
 ) -> Floats:
-    """Van der Waals sphere-plate force [N], negative = attractive (SPEC 3.1).
+    """Van der Waals sphere-plate force [N], negative = attractive (physics.md, Van der Waals).
 
     Gregory 1981, Eq. 4.21; Schenkel-Kitchener, Eq. 4.25 (c = 14);
     Czarnecki, Eq. 4.27 (valid for h > lambda/(4 pi)).
@@ -284,7 +284,7 @@ def vdw_energy(
     hamaker: float = HAMAKER_DEFAULT,
     wavelength: float = WAVELENGTH_DEFAULT,
 ) -> Floats:
-    """Van der Waals sphere-plate energy [J]; vdw_force = -d/dh of it (SPEC 3.1).
+    """Van der Waals sphere-plate energy [J]; vdw_force = -d/dh of it (physics.md, Van der Waals).
 
     Gregory 1981, Eq. 4.19 (a2 -> inf); Schenkel-Kitchener sphere-plate energy
     of Eq. 4.25; Czarnecki, Eq. 4.26.
@@ -293,7 +293,7 @@ def vdw_energy(
 
 
 def reduced_radius(a1: float, a2: float) -> float:
-    """Reduced radius a1 a2 / (a1 + a2) of the sphere-sphere Derjaguin forms (SPEC 3.3)."""
+    """Reduced radius a1 a2 / (a1 + a2) of the sphere-sphere Derjaguin forms (physics.md, Sphere-sphere forces)."""
     a1 = _positive("a1", a1)
     a2 = _positive("a2", a2)
     return a1 * a2 / (a1 + a2)
@@ -334,7 +334,7 @@ def vdw_force_sphere_sphere(
     hamaker: float = HAMAKER_DEFAULT,
     wavelength: float = WAVELENGTH_DEFAULT,
 ) -> Floats:
-    """Van der Waals sphere-sphere force [N] with the reduced radius (SPEC 3.3).
+    """Van der Waals sphere-sphere force [N] with the reduced radius (physics.md, Sphere-sphere forces).
 
     Gregory 1981, Eq. 4.20; Schenkel-Kitchener with 11.12 instead of 14,
     Eq. 4.23 -- so, unlike Gregory, it does not tend to the wall form as
@@ -390,7 +390,7 @@ def vdw_energy_sphere_sphere(
 # --- double-layer kernels (Gregory 1975, linear Poisson-Boltzmann) -----------------
 #
 # With x = kappa h and q = exp(-x) every hyperbolic function is written in
-# exponentials (SPEC 3.2 numerics): 1/sinh x = 2q/(1 - q^2),
+# exponentials (physics.md, Electric double layer): 1/sinh x = 2q/(1 - q^2),
 # coth x - 1 = 2q^2/(1 - q^2), 1 - q^2 = -expm1(-2x). No overflow, and no
 # cancellation up to kappa h of thousands (results underflow to 0 there).
 
@@ -507,7 +507,7 @@ def edl_force(
     T: float = T_DEFAULT,
     eps_r: float = EPS_R_DEFAULT,
 ) -> Floats:
-    """Double-layer sphere-plate force [N], positive = repulsive (SPEC 3.2, Derjaguin Eq. 4.31).
+    """Double-layer sphere-plate force [N], positive = repulsive (physics.md, Electric double layer, Derjaguin Eq. 4.31).
 
     constantCharge: Eq. 4.28 -> 4.33; constantPotential: Eq. 4.35 -> 4.36;
     LSA: Eq. 4.37 -> 4.38, F = 128 pi a gamma_p gamma_w (n k_B T/kappa) e^(-kappa h).
@@ -623,10 +623,10 @@ def edl_force_sphere_sphere(
     T: float = T_DEFAULT,
     eps_r: float = EPS_R_DEFAULT,
 ) -> Floats:
-    """Double-layer sphere-sphere force [N] with the reduced radius (SPEC 3.3).
+    """Double-layer sphere-sphere force [N] with the reduced radius (physics.md, Sphere-sphere forces).
 
     Eq. 4.32 (constant charge), 4.34 with the "- 1" after coth restored
-    (constant potential, SPEC Decision), 4.38 (LSA).
+    (constant potential, physics.md, Sphere-sphere forces), 4.38 (LSA).
     """
     return _edl(0, model, h, reduced_radius(a1, a2), concentration, zeta_1, zeta_2, valence, T, eps_r)
 
@@ -686,7 +686,7 @@ def edl_energy_sphere_sphere(
     return _edl(1, model, h, reduced_radius(a1, a2), concentration, zeta_1, zeta_2, valence, T, eps_r)
 
 
-# --- hydrophobic force (SPEC 9, Eqs. 4.39-4.41) ------------------------------------------
+# --- hydrophobic force (physics.md, Hydrophobic force, Eqs. 4.39-4.41) ------------------------------------------
 
 HYDROPHOBIC_MODELS: tuple[str, ...] = ("none", "exponential", "powerLaw", "doubleExponential")
 
@@ -784,7 +784,7 @@ def hydrophobic_force(
     C2: float | None = None,
     D2: float | None = None,
 ) -> Floats:
-    """Hydrophobic sphere-plate force [N], positive = repulsive like every force here (SPEC 9).
+    """Hydrophobic sphere-plate force [N], positive = repulsive like every force here (physics.md, Hydrophobic force).
 
     Surface-force-apparatus forms, F/R with R the sphere radius (Derjaguin;
     pass reduced_radius(a1, a2) for two spheres), H = h:

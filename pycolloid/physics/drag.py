@@ -39,7 +39,7 @@ def schiller_naumann(Re: ArrayInput) -> FloatArray: ...
 @overload
 def schiller_naumann(Re: ArrayLike) -> Floats: ...
 def schiller_naumann(Re: ArrayLike) -> Floats:
-    """Schiller-Naumann factor f(Re) = 1 + 0.15 Re^0.687 for Re > 0.01, else 1 (SPEC 2, Eq. 4.11)."""
+    """Schiller-Naumann factor f(Re) = 1 + 0.15 Re^0.687 for Re > 0.01, else 1 (physics.md, Drag, Eq. 4.11)."""
     re = np.asarray(Re, dtype=float)
     return _out(np.where(re > 0.01, 1.0 + 0.15 * np.abs(re) ** 0.687, 1.0))
 
@@ -53,7 +53,7 @@ def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayLik
 def drag_coefficient(d: float, nu: float, rho: float, rho_p: float, Re: ArrayLike = 0.0) -> Floats:
     """Drag coefficient per unit mass Dc = (24 nu/d) f(Re) (3/4) rho/(d rho_p) [1/s] (Eq. 4.11).
 
-    With the Schiller-Naumann f(Re) of the SPEC 2 Decision (the printed 4.11
+    With the Schiller-Naumann f(Re) of the physics.md, Drag (the printed 4.11
     multiplies by 0.15 Re^0.687 alone, a typo). For Re -> 0, m Dc = 3 pi mu d.
     """
     d = _positive("d", d)

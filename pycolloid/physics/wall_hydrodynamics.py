@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 from pycolloid.errors import PycolloidError
 from pycolloid.physics._validation import ArrayInput, FloatArray, Floats, _finite, _out
 
-# --- hydrodynamic wall corrections (issue 10) ---------------------------------------
+# --- hydrodynamic wall corrections ---------------------------------------
 #
 # lambda = F / (6 pi mu a U): the drag on a sphere near a plane wall over
 # Stokes's drag, as a function of x = h/a (gap over radius; centre height
@@ -203,7 +203,7 @@ def wall_drag_normal(h_over_a: ArrayLike) -> Floats:
     Max relative error against brenner_series: 2.6e-5 over 1e-3 <= h/a <= 1e3
     (tests/test_physics_hydro.py), 4e-13 at 1e-6 and 1e6. The rational form of
     Bevan & Prieve (2000), (6x^2 + 9x + 2)/(6x^2 + 2x), is off by 0.70 %
-    (at h/a = 0.06), more than issue 10's 0.5 %.
+    (at h/a = 0.06), more than the required 0.5 %.
     """
     x = _gap_ratio(h_over_a)
     r, _ = _perp_rational(x)

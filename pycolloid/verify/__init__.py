@@ -1,18 +1,18 @@
-"""`pycolloid verify`: the verification experiments of SPEC section 11, compared with theory.
+"""`pycolloid verify`: the verification experiments of physics.md, Verification cases, compared with theory.
 
 Each experiment is a module with ``NAME``, ``TITLE``, ``SPEC`` and
 ``run(out_dir, full=False, workers=None, say=...) -> ExperimentResult``:
 
 =====================  ==========================================================
-``wall_collision``     11.1  a particle hits a wall at 45° for four (ε, μ)
-``particle_collision`` 11.2  head-on and offset collisions: momentum and energy
-``drag``               11.3  terminal velocity vs Eq. 6.4, Richardson / GCI
-``capture``            11.4  resting separation vs SPEC 3.4, 27 model pairs
-``microchannel``       11.5  cases 1–8: stability and particle accounting
-``deposition``         11.6  surface coverage θ(t), Brownian motion off and on
-``wall_hydrodynamics`` issue 10: λ⊥, λ∥, f* against h/a; settling, barometric
-``leveque``            issue 9.4: Brownian deposition flux along a wall vs Lévêque
-``studies``            issue 7: dt, mesh and cutoff against accuracy and cost
+``wall_collision``     a particle hits a wall at 45° for four (ε, μ)
+``particle_collision`` head-on and offset collisions: momentum and energy
+``drag``               terminal velocity vs Eq. 6.4, Richardson / GCI
+``capture``            resting separation vs physics.md, Equilibrium separation, 27 model pairs
+``microchannel``       cases 1–8: stability and particle accounting
+``deposition``         surface coverage θ(t), Brownian motion off and on
+``wall_hydrodynamics`` λ⊥, λ∥, f* against h/a; settling, barometric
+``leveque``            Brownian deposition flux along a wall vs Lévêque
+``studies``            dt, mesh and cutoff against accuracy and cost
 ``attachment``         attachment efficiency α against NaCl: simulated, continuum, Ruckenstein–Prieve
 =====================  ==========================================================
 
@@ -44,7 +44,7 @@ __all__ = [
     "run_experiments",
 ]
 
-#: Experiment name -> module, in SPEC 11 order.
+#: Experiment name -> module, in the order of physics.md, Verification cases.
 EXPERIMENTS: dict[str, str] = {
     "wall_collision": "pycolloid.verify.wall_collision",
     "particle_collision": "pycolloid.verify.particle_collision",

@@ -1,11 +1,11 @@
-"""SPEC 11.4 colloidal capture: resting separation of a settling particle against the direct computation.
+"""Colloidal capture: resting separation of a settling particle against the direct computation.
 
 The shipped scenes ``cases/capture_<vdw>_<edl>_<conc>`` release a 1 um
-latex particle (SPEC 10) at rest with its surface 0.5 um above the bottom
+latex particle (physics.md, Material properties) at rest with its surface 0.5 um above the bottom
 wall of a small closed box, gravity into the wall, fluid at rest, for the 3
 Van der Waals x 3 double-layer models at 0.1, 0.01 and 0.001 M NaCl.  The
 simulated separation h of the last write is compared with
-:func:`pycolloid.physics.resting_separation` (SPEC 3.4), computed with the
+:func:`pycolloid.physics.resting_separation` (physics.md, Equilibrium separation), computed with the
 scene's own properties:
 
 - 0.01 M and 0.001 M: relative error <= 1e-4 (the thesis reached ~1.5e-3),
@@ -44,12 +44,12 @@ from pycolloid.verify.common import (
 
 NAME = "capture"
 TITLE = "Colloidal capture: resting separation against the direct computation"
-SPEC = "SPEC 11.4, SPEC 3.4"
+SPEC = "physics.md, Verification: colloidal capture; Equilibrium separation"
 
 VDW = ("Gregory", "SchenkelKitchener", "Czarnecki")
 EDL = ("constantCharge", "constantPotential", "LSA")
 CONCENTRATIONS = {0.1: "100mM", 0.01: "10mM", 0.001: "1mM"}
-RTOL = 1e-4  # resting separation against SPEC 3.4
+RTOL = 1e-4  # resting separation against physics.md, Equilibrium separation
 STEADY = 1e-6  # last two writes: |dh| / h*
 QUICK_GAP = 0.2e-6  # m, surface-to-wall at the start in the quick variant (scenes: 0.5 um)
 QUICK_END = 1.0  # s (scenes: 8 s)
@@ -60,7 +60,7 @@ def case_name(vdw: str, edl: str, molar: float) -> str:
 
 
 def direct(scene: dict[str, Any]) -> dict[str, Any]:
-    """SPEC 3.4 for the scene's particle and properties: resting separation (None: no barrier), barrier."""
+    """physics.md, Equilibrium separation for the scene's particle and properties: resting separation (None: no barrier), barrier."""
     p, c, f = scene["particles"], scene["colloidal"], scene["fluid"]
     a = float(p["list"][0]["diameter"]) / 2
     g = float(np.linalg.norm(f["gravity"]))
@@ -146,7 +146,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
                         np.all(h[first:] <= H0 * a * (1 + 1e-9)))
                     entry.update({"captured_at": None if first is None else float(t[first]), "h_final": h[-1]})
                     result.check(f"{label}: no barrier in the direct computation", captured,
-                                 "no root" if captured else ref["h_star"], "SPEC 3.4: no resting separation")
+                                 "no root" if captured else ref["h_star"], "physics.md, Equilibrium separation: no resting separation")
                     result.check(f"{label}: reaches the wall and stays (adsorbed)", stays and finite,
                                  h[-1], f"h <= H0 a = {H0 * a:g} m and adsorbed from first contact to the end")
                     rows.append([vdw, edl, f"{molar:g}", fmt(h[-1], 3), "no barrier", "—",
@@ -155,14 +155,14 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
                     continue
                 h_star = ref["h_star"]
                 if h_star is None:
-                    result.check(f"{label}: direct computation", False, None, "SPEC 3.4 has a resting separation")
+                    result.check(f"{label}: direct computation", False, None, "physics.md, Equilibrium separation has a resting separation")
                     continue
                 err = abs(h[-1] - h_star) / h_star
                 steady = abs(h[-1] - h[-2]) / h_star if len(h) > 2 else math.inf
                 t_settle = settle_time(t, h, h_star)
                 worst = max(worst, err)
                 entry.update({"h_final": h[-1], "relative_error": err, "steady": steady, "settled_at": t_settle})
-                result.check(f"{label}: resting separation vs SPEC 3.4", err <= RTOL and finite and not ads[-1], err,
+                result.check(f"{label}: resting separation vs physics.md, Equilibrium separation", err <= RTOL and finite and not ads[-1], err,
                              f"<= {RTOL:g} relative, not adsorbed")
                 result.check(f"{label}: at rest", steady <= STEADY, steady,
                              f"|h(t_end) - h(t_end - write)| / h* <= {STEADY:g}", required=True)
@@ -170,7 +170,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
                              "at rest" if steady <= STEADY else "moving", fmt(t_settle, 4)])
     result.data["worst_relative_error"] = worst
     result.tables.append(Table(
-        "Resting separation h (m): simulated (last write) against the direct computation (SPEC 3.4)",
+        "Resting separation h (m): simulated (last write) against the direct computation (physics.md, Equilibrium separation)",
         ["VdW", "EDL", "NaCl [M]", "simulated h", "direct h*", "relative error", "state", "settled / captured at [s]"],
         rows,
         f"Tolerance {RTOL:g} relative at 0.01 and 0.001 M (the thesis reached about 1.5e-3); at 0.1 M there is no "
@@ -211,7 +211,7 @@ def _plot(histories: dict[str, tuple[np.ndarray, np.ndarray]], data: dict[str, A
         ax.grid(alpha=0.3, which="both")
         if k == 0:
             ax.legend(fontsize=6)
-    fig.suptitle("Colloidal capture (SPEC 11.4)", fontsize=10)
+    fig.suptitle("Colloidal capture (physics.md, Verification: colloidal capture)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     return str(path.relative_to(path.parents[1]))

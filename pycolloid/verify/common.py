@@ -94,7 +94,7 @@ class ExperimentResult:
 
     name: str
     title: str
-    spec: str  #: what it reproduces ("SPEC 11.3")
+    spec: str  #: what it reproduces ("physics.md, Verification: drag")
     variant: str  #: "quick" or "full"
     checks: list[Check] = field(default_factory=list)
     tables: list[Table] = field(default_factory=list)

@@ -1,12 +1,12 @@
-"""SPEC 11.6 deposition: surface coverage theta(t) in the microchannel, Brownian motion off and on.
+"""Deposition: surface coverage theta(t) in the microchannel, Brownian motion off and on.
 
-The shipped scene ``cases/deposition``: the SPEC 11.5 channel with
+The shipped scene ``cases/deposition``: the channel of physics.md, Verification: microchannel stability, with
 d = 0.5 um particles injected at 60,000 per second (Poisson), dt = 1e-4 s,
 Gregory + LSA at 0.1 M NaCl (no energy barrier), adsorption at h/a <= H0 =
 0.002.  It runs twice, with the same seed and so the same injected
 particles: as shipped (Brownian motion off: particles reach the wall only by
 gravity and the Van der Waals attraction) and with ``physics.brownian`` on
-(SPEC 9).  theta(t) = sum pi a^2 / wall area per wall is read from the
+(physics.md, Beyond the thesis).  theta(t) = sum pi a^2 / wall area per wall is read from the
 solver's deposition table (every time step) and plotted for both runs; a
 straight-line fit gives each run's deposition rate and how close to linear
 theta(t) is (Unni & Yang 2005 found it close to linear; the thesis's rate,
@@ -45,7 +45,7 @@ from pycolloid.verify.microchannel import channel_checks
 
 NAME = "deposition"
 TITLE = "Deposition: surface coverage θ(t)"
-SPEC = "SPEC 11.6, SPEC 8, SPEC 9"
+SPEC = "physics.md, Verification: deposition; Adsorption and surface coverage; Brownian motion"
 
 # Quick variant: 0.2 s of the scene's 2.5 s.  Diffusion brings a particle injected within about
 # sqrt(4 D t) = 0.9 um of a wall (D = 9.7e-13 m^2/s) to it in 0.2 s; gravity (7.6 nm/s) and the
@@ -123,7 +123,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         result.notes.append(f"Quick variant: {QUICK_END:g} s of simulated time (full: 2.5 s), written every "
                             f"{QUICK_WRITE:g} s; the checks are the same.")
     result.notes.append("The scene runs twice with the same seed, so the same particles are injected: as shipped "
-                        "(Brownian motion off) and with physics.brownian = true (SPEC 9, D = k_B T/(3πμd) = "
+                        "(Brownian motion off) and with physics.brownian = true (physics.md, Brownian motion, D = k_B T/(3πμd) = "
                         "9.7e-13 m²/s for d = 0.5 µm). Without it a particle reaches the wall only by gravity "
                         "(7.6 nm/s) and the Van der Waals attraction; the thesis attributed its deposition rate, "
                         "lower than Unni & Yang's (2005), to the missing Brownian motion.")
@@ -179,7 +179,7 @@ def _tables(result: ExperimentResult, got: dict[str, dict[str, Any]]) -> None:
         ["run", "adsorbed bottom", "adsorbed top", "adsorbed", "θ", "rate [1/s]", "R² of the fit", "injected",
          "exited", "in domain (mobile)", "time reached [s]", "wall time [s]"],
         rows,
-        "θ = Σ πa² / (2 × wall area) over the two walls of 10 mm × 1 mm (SPEC 8), at the last time step; "
+        "θ = Σ πa² / (2 × wall area) over the two walls of 10 mm × 1 mm (physics.md, Adsorption and surface coverage), at the last time step; "
         "R² near 1: θ(t) close to linear (Unni & Yang 2005). Same seed: the same particles are injected. "
         "Wall time: one core per run, on a shared machine.",
     ))
@@ -194,7 +194,7 @@ def _tables(result: ExperimentResult, got: dict[str, dict[str, Any]]) -> None:
     result.tables.append(Table(
         f"Surface coverage per wall at t = {t_end:g} s and a straight-line fit θ = rate·t + c",
         ["run", "wall", "adsorbed", "θ", "rate [1/s]", "R² of the fit"], rows,
-        "θ = Σ πa² / wall area (SPEC 8), per wall of 10 mm × 1 mm; 'both' over the two walls. Gravity points "
+        "θ = Σ πa² / wall area (physics.md, Adsorption and surface coverage), per wall of 10 mm × 1 mm; 'both' over the two walls. Gravity points "
         "to the bottom wall, but for d = 0.5 µm it is slow (7.6 nm/s) against diffusion.",
     ))
 
@@ -218,7 +218,7 @@ def _plot(got: dict[str, dict[str, Any]], path: Path) -> str:
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("Deposition (SPEC 11.6): d = 0.5 µm, 60,000 particles/s, Gregory + LSA, 0.1 M; "
+    fig.suptitle("Deposition (physics.md, Verification: deposition): d = 0.5 µm, 60,000 particles/s, Gregory + LSA, 0.1 M; "
                  "Brownian motion off and on", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)

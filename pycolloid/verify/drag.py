@@ -1,4 +1,4 @@
-"""SPEC 11.3 drag: terminal velocity against Stokes (Eq. 6.4), with Richardson extrapolation.
+"""Drag: terminal velocity against Stokes (Eq. 6.4), with Richardson extrapolation.
 
 One particle (d = 0.1, 1, 10 um; rho_p = 2650, rho = 1050, nu = 0.9e-6)
 released at rest in the centre of a closed 1 mm cube, on meshes of 10^3,
@@ -17,7 +17,7 @@ Three couplings are run:
   velocity and GCI_fine = 0.  This is the acceptance test of Eq. 6.4.
 - two-way with the self-induced velocity removed (``selfInducedVelocity
   discreteGreen``, the default): the particle's drag is returned to its cell
-  (SPEC 6) and the disturbance its own impulse history makes at its position
+  (physics.md, Two-way coupling) and the disturbance its own impulse history makes at its position
   (the discrete Green's function of the solver's operators, sampled with its
   interpolation weights; docs/particleProperties.md) is subtracted from the
   fluid velocity the drag sees.  Required: within 1 % of Eq. 6.4 for every
@@ -61,7 +61,7 @@ from pycolloid.verify.common import (
 
 NAME = "drag"
 TITLE = "Terminal velocity against Stokes (Eq. 6.4) with a grid-convergence study"
-SPEC = "SPEC 11.3, Eq. 6.4; Celik et al. 2008"
+SPEC = "physics.md, Verification: drag, Eq. 6.4; Celik et al. 2008"
 
 DIAMETERS = {"0p1um": 0.1e-6, "1um": 1e-6, "10um": 10e-6}
 MESHES = (10, 20, 40)  # cells per side: coarse, medium, fine
@@ -407,7 +407,7 @@ def _plot(curves: dict[tuple[str, float], tuple[float, dict[int, float]]], path:
     ax.set_xticklabels([str(m) for m in MESHES])
     ax.set_xlabel("cells per side")
     ax.set_ylabel("|u / u_Stokes − 1| (floored at 1e-16)")
-    ax.set_title("Drag (SPEC 11.3): terminal velocity error", fontsize=10)
+    ax.set_title("Drag (physics.md, Verification: drag): terminal velocity error", fontsize=10)
     ax.legend(fontsize=7, ncol=2)
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()

@@ -1,14 +1,14 @@
-"""Issue 9.4: Brownian deposition in a channel against the Lévêque solution.
+"""Brownian deposition in a channel against the Lévêque solution.
 
-Brownian particles (SPEC 9) in a fully developed plane Poiseuille flow,
-captured where their surface touches the bottom wall (adsorption, SPEC 8,
+Brownian particles (physics.md, Brownian motion) in a fully developed plane Poiseuille flow,
+captured where their surface touches the bottom wall (adsorption, physics.md, Adsorption and surface coverage,
 at contact: DLVO, gravity and wall hydrodynamics off).  Far upstream the
 concentration is n∞; the flux to the wall along it is Lévêque's (1928)
 
     j(x) = 0.5384 n∞ D^(2/3) γ^(1/3) x^(−1/3),
 
 γ the wall shear rate, D the Stokes–Einstein diffusivity
-(:func:`pycolloid.physics.leveque_flux`).  Acceptance (issue 9.4): the
+(:func:`pycolloid.physics.leveque_flux`).  Acceptance: the
 measured flux within 10 % of it over the middle 80 % of the wall.
 
 The shipped scene ``cases/leveque`` (its comments give the numbers):
@@ -30,7 +30,7 @@ The shipped scene ``cases/leveque`` (its comments give the numbers):
   within L (the continuum solution below puts their share of the flux
   below 0.05 %);
 - dt = 5 ms: Brownian kicks sqrt(2 D dt) = 0.22 µm = 0.029 δ(0.1 L).  The
-  overdamped kick is exact for any dt (SPEC 9); what dt costs is the chance
+  overdamped kick is exact for any dt (physics.md, Brownian motion); what dt costs is the chance
   of a wall contact within a step that both ends miss (the Brownian-bridge
   bias of an absorbing wall, of order -0.6 sqrt(2 D dt)/δ(x): a few % near
   x = 0, about -1 % at 0.1 L, less downstream; the full run measures -2.8 %
@@ -86,12 +86,12 @@ from pycolloid.verify.microchannel import channel_checks
 
 NAME = "leveque"
 TITLE = "Deposition against the Lévêque solution"
-SPEC = "issue 9.4, SPEC 8, SPEC 9"
+SPEC = "physics.md, Verification: Leveque deposition"
 
 CASE = "leveque"
 BINS = 10  # along the absorbing wall 0 .. L
 MIDDLE = (0.1, 0.9)  # the compared part, fractions of L
-TOLERANCE = 0.10  # relative, each bin of the middle 80 % (issue 9.4)
+TOLERANCE = 0.10  # relative, each bin of the middle 80 %
 SIGMAS = 3.0  # quick variant: a bin may also be off by this many standard errors of its count
 TOTAL_TOLERANCE = 0.03  # captures over the whole middle 80 % (quick: or SIGMAS standard errors)
 QUICK_RATE = 0.1  # quick variant: this fraction of the scene's injection rate
@@ -526,7 +526,7 @@ def _plot(des: Design, edges: np.ndarray, counts: np.ndarray, flux: np.ndarray, 
     ax.set_ylim(0, 1.15 * float(np.nanmax(np.concatenate([lev, flux]))))
     ax.set_ylabel("deposition flux [1/(m² s)]")
     ax.legend(fontsize=8)
-    ax.set_title(f"Lévêque benchmark (issue 9.4): d = {des.diameter * 1e6:g} µm, γ = {des.shear:g} 1/s, "
+    ax.set_title(f"Lévêque benchmark: d = {des.diameter * 1e6:g} µm, γ = {des.shear:g} 1/s, "
                  f"{int(counts.sum())} captures", fontsize=9)
     bx.errorbar(centres, 100 * err, xerr=half, yerr=100 * np.where(np.isfinite(sigma), sigma, 0), fmt="o", ms=4,
                 color="tab:blue", lw=1, capsize=2, label="measured / Lévêque − 1")

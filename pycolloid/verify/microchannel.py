@@ -1,6 +1,6 @@
-"""SPEC 11.5 microchannel stability: eight runs with thousands of injected particles.
+"""Microchannel stability: eight runs with thousands of injected particles.
 
-The shipped scenes ``cases/micro1`` .. ``micro8`` (SPEC 11.5 table: VdW and
+The shipped scenes ``cases/micro1`` .. ``micro8`` (the table of physics.md, Verification: microchannel stability: VdW and
 EDL models, dt, particles per step) run a 10 mm x 0.3 mm x 1 mm channel
 with an inlet at 0.02 m/s, gravity towards the bottom wall, DLVO walls at
 0.001 M, hard-sphere collisions and two-way coupling.  Each must reach its
@@ -45,7 +45,7 @@ from pycolloid.verify.common import (
 
 NAME = "microchannel"
 TITLE = "Microchannel stability: cases 1–8"
-SPEC = "SPEC 11.5"
+SPEC = "physics.md, Verification: microchannel stability"
 
 CASES = tuple(range(1, 9))
 QUICK_END = 0.01  # s of simulated time in the quick variant (full: the scenes' 2.5 s)
@@ -176,14 +176,14 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
                      fmt(None if summary["h_min"] is None else summary["h_min"] * 1e9, 4),
                      fmt(rate, 3), fmt(summary["wall_time"], 4)])
     result.tables.append(Table(
-        "Microchannel runs (SPEC 11.5)",
+        "Microchannel runs (physics.md, Verification: microchannel stability)",
         ["case", "VdW + EDL", "dt [s]", "ppts", "time reached [s]", "in domain (mobile)", "adsorbed", "injected",
          "exited", "closest mobile h [nm]", "particle-steps/s", "wall time [s]"],
         rows,
         "Counts at the last time step, from the solver's deposition table; in domain (mobile) + adsorbed + "
         "exited = injected (no initial particles). Closest mobile h: the smallest surface-to-wall separation "
         "of a particle not adsorbed, at the last write; at 0.001 M it lies at the resting separation h* of the "
-        "capture experiment (SPEC 3.4) for the case's models, up to pushes by collisions. Wall time: one core per "
+        "capture experiment (physics.md, Equilibrium separation) for the case's models, up to pushes by collisions. Wall time: one core per "
         "case, on a shared machine.",
     ))
     if summaries:
@@ -202,7 +202,7 @@ def _plot(summaries: dict[int, dict[str, Any]], path: Path) -> str:
         ax.plot(ser["time"], ser["inDomain"], lw=1, label=f"case {n} (dt {s['dt']:g}, ppts {s.get('ppts', '')})")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("particles in the domain")
-    ax.set_title("Microchannel (SPEC 11.5): particles in the domain", fontsize=10)
+    ax.set_title("Microchannel (physics.md, Verification: microchannel stability): particles in the domain", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()

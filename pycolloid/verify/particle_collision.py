@@ -1,4 +1,4 @@
-"""SPEC 11.2 particle collision: two equal particles, head-on and offset, momentum and energy.
+"""Particle collision: two equal particles, head-on and offset, momentum and energy.
 
 The shipped scenes ``cases/pcoll_headon`` and ``cases/pcoll_offset`` send two
 1 um particles (rho_p = 2650) at each other with velocities -/+0.05 z;
@@ -6,7 +6,7 @@ in the offset case their line of centres is at 45 degrees at contact.  The
 fluid density is lowered from 1e-6 to 1e-20 kg/m^3 so that drag changes no
 velocity (below one ulp per step): before and after the collision the
 velocities are then exactly the written ones, and momentum and kinetic
-energy must be conserved to 1e-12 (SPEC 5, Eqs. 4.68-4.73).  The tables
+energy must be conserved to 1e-12 (physics.md, Particle collisions, Eqs. 4.68-4.73).  The tables
 follow the thesis's Tables 7.1 (momentum) and 7.2 (kinetic energy).
 """
 
@@ -36,7 +36,7 @@ from pycolloid.verify.common import (
 
 NAME = "particle_collision"
 TITLE = "Particle–particle collision: momentum and kinetic energy"
-SPEC = "SPEC 11.2, SPEC 5 (Eqs. 4.63–4.73)"
+SPEC = "physics.md, Verification: particle collision; Particle collisions (Eqs. 4.63–4.73)"
 
 CASES = (("pcoll_headon", "head-on"), ("pcoll_offset", "offset (45° at contact)"))
 RTOL = 1e-12
@@ -97,7 +97,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         dt = float(job.scene["run"]["dt"])
         n_coll = collisions_in_log(job.case_dir)  # None: no solver log to count them in (a failed check below)
         # One step of approach past contact per collision: a post-collision direction that still approaches
-        # (probability 1/2, SPEC 5) moves the pair one more step closer before it collides again
+        # (probability 1/2, physics.md, Particle collisions) moves the pair one more step closer before it collides again
         n_allowed = max(n_coll or 0, 1)
         overlap_allowed = n_allowed * c["relative_speed_before"] * dt
         result.data[case] = {**c, "masses": m, "diameters": first.d, "collisions": n_coll,
@@ -106,7 +106,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         separating = float((last.U[0] - last.U[1]) @ (last.positions[0] - last.positions[1]))
         result.check(f"{label}: collided, and separating afterwards", bool(n_coll) and separating > 0,
                      n_coll, ">= 1 collision (solver's running total); (u1 - u2)·(x1 - x2) > 0 at the end",
-                     "An isotropic post-collision direction (SPEC 5) still approaches with probability 1/2; "
+                     "An isotropic post-collision direction (physics.md, Particle collisions) still approaches with probability 1/2; "
                      "the pair then collides again at the next step, so one contact may count several collisions.")
         changed = not np.array_equal(first.U, last.U)
         result.check(f"{label}: velocities changed", changed, changed, "the collision happened")
@@ -128,7 +128,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     result.tables.append(Table(
         "Table 7.1: velocities (m/s) and momentum (kg m/s) before and after the collision",
         ["case", "particle", "u before", "u after", "m u before", "m u after"], momentum_rows,
-        "Post-collision directions are random (SPEC 5, seeded): only the totals are predicted.",
+        "Post-collision directions are random (physics.md, Particle collisions, seeded): only the totals are predicted.",
     ))
     energy_rows_err = [[*row] for row in energy_rows]
     result.tables.append(Table(
@@ -166,7 +166,7 @@ def _plot(paths: dict[str, np.ndarray], path: Path) -> str:
         ax.set_ylabel("z [µm]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("Particle collision (SPEC 11.2); + marks the start", fontsize=10)
+    fig.suptitle("Particle collision (physics.md, Verification: particle collision); + marks the start", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     return str(path.relative_to(path.parents[1]))

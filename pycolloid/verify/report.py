@@ -4,7 +4,7 @@
 paths, notes and its numbers under ``data``) so that versions can be
 compared; an experiment run again replaces its entry, the others stay.
 Any entry of its ``experiments`` with the :class:`ExperimentResult` layout
-is rendered, so other producers (the studies of issue 7) can add theirs.
+is rendered, so other producers (the speed-accuracy studies) can add theirs.
 Series longer than :data:`MAX_SERIES` values are stored at that many evenly
 spaced indices (first and last kept).
 """
@@ -123,7 +123,7 @@ def markdown(store: dict[str, Any]) -> str:
         "# colloidalFoam verification report",
         "",
         (f"pycolloid {store.get('pycolloid', '?')}, commit {store.get('commit') or '?'}, "
-         f"written {store.get('generated', '?')}. Produced by `pycolloid verify` (SPEC section 11); "
+         f"written {store.get('generated', '?')}. Produced by `pycolloid verify` (physics.md, Verification cases); "
          "every number is also in `results.json`."),
         "",
         "## Summary",

@@ -1,10 +1,10 @@
-"""Issue 7: the three speed–accuracy studies (studies/*.toml) in the verification report.
+"""The three speed–accuracy studies (studies/*.toml) in the verification report.
 
 Each study (:mod:`pycolloid.study`) sweeps one scene and records wall time,
 particle-steps per second and an accuracy metric against its reference:
 
 - ``dt``: run.dt 1e-3 … 1e-6 s with and without near-wall sub-stepping,
-  against the capture-separation error (SPEC 3.4);
+  against the capture-separation error (physics.md, Equilibrium separation);
 - ``mesh``: 10³ … 40³ cells, one- and two-way coupled, against the
   terminal-velocity error (Eq. 6.4);
 - ``cutoff``: the colloidal cutoff 1 … 10 d against the deposition count of
@@ -29,14 +29,14 @@ from pycolloid.verify.common import ExperimentResult, Figure, Say, Table, _quiet
 
 NAME = "studies"
 TITLE = "Speed–accuracy studies: dt, mesh, colloidal cutoff"
-SPEC = "issue 7"
+SPEC = "physics.md, Verification: speed-accuracy studies"
 
 STUDIES_DIR = studies_dir()  # the checkout's studies/, else the installed copy
 STUDIES = ("dt", "mesh", "cutoff")
 
-#: Issue 7: with sub-stepping at dt = 1e-3 s the capture-separation error is below this.
+#: With sub-stepping at dt = 1e-3 s the capture-separation error is below this.
 SUBSTEP_ERROR = 1e-3
-#: Issue 7: at equal accuracy the best setting is at least this many times cheaper than the plain small-dt run.
+#: At equal accuracy the best setting is at least this many times cheaper than the plain small-dt run.
 CHEAPER = 10.0
 #: One-way coupled Stokes settling does not depend on the mesh: error on every mesh below this.
 MESH_ERROR = 1e-3

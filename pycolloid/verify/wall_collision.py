@@ -1,4 +1,4 @@
-"""SPEC 11.1 wall collision: a particle aimed at a wall at 45 degrees, for four (e, mu).
+"""Wall collision: a particle aimed at a wall at 45 degrees, for four (e, mu).
 
 The shipped scenes ``cases/wall_e<e>_mu<mu>`` fire a 10 um particle at the
 bottom wall (z = 0) at 45 degrees with gravity off.  Here the fluid density
@@ -9,10 +9,10 @@ written, and for the step holding the contact:
 
 - the velocity after equals Eqs. 4.46/4.48 applied to the velocity before;
 - the position after equals the straight path to the contact *at the
-  surface* (z = d/2, SPEC 4 Decision) followed by the new velocity for the
+  surface* (z = d/2, physics.md, Wall collisions) followed by the new velocity for the
   rest of the step (to 1e-12 of the 1 mm box);
 - the centre never comes closer to the wall than d/2;
-- the outcome named in SPEC 11.1: reflection at 45 degrees, capture,
+- the outcome named in physics.md, Verification: wall collision: reflection at 45 degrees, capture,
   sliding, normal-only rebound.
 """
 
@@ -41,7 +41,7 @@ from pycolloid.verify.common import (
 
 NAME = "wall_collision"
 TITLE = "Wall collision at 45° for four (ε, μ)"
-SPEC = "SPEC 11.1, SPEC 4 (Eqs. 4.46, 4.48)"
+SPEC = "physics.md, Verification: wall collision; Wall collisions (Eqs. 4.46, 4.48)"
 
 #: (e, mu, expected outcome, expected velocity after contact in units of the speed)
 PAIRS = (
@@ -57,7 +57,7 @@ FLUID_RHO = 1e-20  # kg/m^3: drag below one ulp per step
 
 
 def collide(u: np.ndarray, e: float, mu: float, n_out: np.ndarray) -> np.ndarray:
-    """Eqs. 4.46 and 4.48 applied to the velocity ``u`` before contact (SPEC 4)."""
+    """Eqs. 4.46 and 4.48 applied to the velocity ``u`` before contact (physics.md, Wall collisions)."""
     un = float(u @ n_out)
     ut = u - un * n_out
     if un > 0:
@@ -215,7 +215,7 @@ def _plot(paths: dict[tuple[int, int], np.ndarray], path: Path) -> str:
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("z [mm]")
         ax.grid(alpha=0.3)
-    fig.suptitle("Wall collision (SPEC 11.1): centre paths, every 20th step marked; + start, "
+    fig.suptitle("Wall collision (physics.md, Verification: wall collision): centre paths, every 20th step marked; + start, "
                  "grey the wall, dashed z = d/2", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)

@@ -1,4 +1,4 @@
-"""Issue 10: the hydrodynamic wall corrections λ⊥, λ∥ and f* against h/a, and what the particles do with them.
+"""The hydrodynamic wall corrections λ⊥, λ∥ and f* against h/a, and what the particles do with them.
 
 1. The compiled ``wallHydrodynamicsTable`` utility (the solver's own
    ``wallHydrodynamicsModel`` code, model Brenner, no cutoff) tabulates
@@ -53,15 +53,15 @@ from pycolloid.verify.common import (
 
 NAME = "wall_hydrodynamics"
 TITLE = "Wall hydrodynamics: λ⊥ and λ∥ against h/a"
-SPEC = "issue 10"
+SPEC = "physics.md, Verification: wall hydrodynamics"
 
-#: h/a of the curves (1e-3 .. 1e3, issue 10), the table rows, and points closer to contact.
+#: h/a of the curves (1e-3 .. 1e3), the table rows, and points closer to contact.
 X_RANGE = np.geomspace(1e-3, 1e3, 601)
 X_TABLE = (1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0, 1e3)
 X_CONTACT = (1e-7, 1e-6, 1e-5, 1e-4)
 SAME = 1e-12  #: solver = pycolloid.physics, relative
-PERP_TOL = 5e-3  #: fast λ⊥ against Brenner's series (issue 10)
-TABLE_TOL = 1e-2  #: λ∥, f* against the published values (issue 10)
+PERP_TOL = 5e-3  #: fast λ⊥ against Brenner's series
+TABLE_TOL = 1e-2  #: λ∥, f* against the published values
 SETTLE_TOL = 1e-2  #: u λ / u_Stokes - 1
 
 NU, RHO = 0.9e-6, 1000.0
@@ -186,7 +186,7 @@ def settling_scene(gravity: list[float]) -> dict[str, Any]:
     x_pos = (np.arange(len(X_SETTLE)) + 0.5) * side / len(X_SETTLE)
     pos = np.column_stack([x_pos, np.full(len(X_SETTLE), side / 2), a + X_SETTLE * a])
     return {
-        "description": "issue 10: spheres settling towards / along a wall at h/a = 0.01 .. 100",
+        "description": "spheres settling towards / along a wall at h/a = 0.01 .. 100",
         "geometry": {"kind": "box", "lengths": [side, side, 2.5e-3], "patches": LATERAL_CYCLIC},
         "mesh": {"cells": [1, 1, 1]},
         "fluid": {"nu": NU, "rho": RHO, "gravity": gravity},
@@ -203,7 +203,7 @@ def barometric_scene() -> dict[str, Any]:
     xy = np.stack(np.meshgrid(axis, axis, indexing="ij"), axis=-1).reshape(-1, 2)
     z = D_B / 2 + np.random.default_rng(1).uniform(0.0, HEIGHT, len(xy))
     return {
-        "description": "issue 10: Brownian spheres above a wall reach the barometric distribution",
+        "description": "Brownian spheres above a wall reach the barometric distribution",
         "geometry": {"kind": "box", "lengths": [side, side, HEIGHT + D_B], "patches": LATERAL_CYCLIC},
         "mesh": {"cells": [1, 1, 1]},
         "fluid": {"nu": NU, "rho": RHO, "gravity": [0.0, 0.0, -9.81]},
@@ -379,7 +379,7 @@ def _plot_corrections(c: dict[str, Any], path: Path) -> str:
               label="$f^*$ GCB (1967, Part II) table")
     ax.set_ylim(0.9, 2e3)
     ax.set_ylabel(r"drag / Stokes drag  $\lambda$")
-    ax.set_title("Hydrodynamic wall corrections (issue 10): colloidalFoam's wallHydrodynamicsModel", fontsize=9)
+    ax.set_title("Hydrodynamic wall corrections: colloidalFoam's wallHydrodynamicsModel", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     floor = 1e-17

@@ -269,7 +269,7 @@ namespace
 
 void Foam::colloidCloud::reduceStepTotals(const label nCollisions)
 {
-    // Every total of the step in one reduction (issue 8: on several ranks
+    // Every total of the step in one reduction (on several ranks
     // each reduction waits for the slowest): the particle Courant number,
     // the collisions, the accounting's and the deposition's counts
     constexpr label nAccounting = particleAccounting::nSums;
@@ -318,8 +318,9 @@ void Foam::colloidCloud::checkCourant(const scalar Co)
 
 void Foam::colloidCloud::pairForces()
 {
-    // SPEC 3.3: the pairs within the cutoff, h < cutoff*(d_i + d_j)/2, are
-    // those that overlap once every diameter is inflated by 1 + cutoff
+    // physics.md, Sphere-sphere forces: the pairs within the cutoff, h <
+    // cutoff*(d_i + d_j)/2, are those that overlap once every diameter is
+    // inflated by 1 + cutoff
     pairNeighbours& nb = forceNeighbours_;
     nb.gather(*this, false, colloidal_.cutoffDiameters(), false);
 
@@ -338,9 +339,10 @@ void Foam::colloidCloud::pairForces()
         const scalar aj = 0.5*nb.d(j);
 
         // Sphere-sphere forms, reduced radius ai aj/(ai + aj), clipped to the
-        // force limit (SPEC 3.3, Algorithm 4); positive repulsive, on i along
-        // -e_ij = (x_i - x_j)/|x_i - x_j|, equal and opposite on j.  A cross
-        // pair: each processor applies it to its own particle.
+        // force limit (physics.md, Sphere-sphere forces, Algorithm 4); positive
+        // repulsive, on i along -e_ij = (x_i - x_j)/|x_i - x_j|, equal and
+        // opposite on j.  A cross pair: each processor applies it to its own
+        // particle.
         const scalar F = colloidal_.forceSphereSphere(dist - ai - aj, ai, aj);
         if (F == 0)
         {
@@ -367,7 +369,7 @@ void Foam::colloidCloud::sortByCell()
     // (nearly all of them after a few steps: in micro1 a fifth cross a
     // cell face every ten steps) still reads mesh data next to its
     // neighbours', and re-sorting for it cost as much as a time step
-    // every sortInterval steps (issue 8)
+    // every sortInterval steps
     constexpr label nearCells = 16;
     label jumpsBack = 0;
     label previous = -1;
@@ -447,7 +449,7 @@ void Foam::colloidCloud::move
     const scalar dt = mesh_.time().deltaTValue();
     const scalar t0 = mesh_.time().value() - dt;
 
-    // Issue 8: consecutive particles in nearby cells read the same mesh
+    // Consecutive particles in nearby cells read the same mesh
     // data (a mesh's cells are numbered along it): on a mesh larger than
     // the cache, tracking and wall search otherwise miss it per particle.
     // Nothing in the physics depends on the order (pairs and random draws
@@ -462,7 +464,7 @@ void Foam::colloidCloud::move
         sortByCell();
     }
 
-    // Issue 8: the wall search's cell lists, built at the first query, for
+    // The wall search's cell lists, built at the first query, for
     // the reach of these particles' queries (force range; contact: radius
     // plus a step's displacement), not widened one query at a time
     if (!reachExpected_ && size())
@@ -481,20 +483,21 @@ void Foam::colloidCloud::move
         reachExpected_ = true;
     }
 
-    // SPEC 7: new particles enter at the start of the step
+    // physics.md, Injection: new particles enter at the start of the step
     if (injection_->active())
     {
         Random rnd(stepRandom(injectionDraws, false));
         accounting_.countInjected(injection_->inject(*this, t0, dt, rnd));
     }
 
-    // SPEC 2-4, 6, 8
-    if (coupling_.twoWay())
+    // The particles' step (physics.md, Particle equation of motion)
+if (coupling_.twoWay())
     {
         coupling_.reset();
     }
 
-    // SPEC 3.3: the other particles' colloidal forces, held over the step
+    // physics.md, Sphere-sphere forces: the other particles' colloidal forces,
+    // held over the step
     if (colloidal_.particleParticle())
     {
         pairForces();
@@ -513,7 +516,7 @@ void Foam::colloidCloud::move
     }
     Cloud<colloidParticle>::move(*this, td, dt);
 
-    // SPEC 5
+    // physics.md, Particle collisions
     label nCollisions = 0;
     if (collision_->active())
     {

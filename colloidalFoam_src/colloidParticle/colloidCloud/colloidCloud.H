@@ -7,12 +7,12 @@ Description
     (docs/particleProperties.md), holds the run-time selected colloidal
     force, collision and injection models, Brownian motion, the wall
     hydrodynamics model, the wall search and the two-way coupling source.
-    Each time step (move()): inject (SPEC 7), find the particle-particle
-    colloidal forces when on (SPEC 3.3, pairForces()), track with drag
-    (hindered near walls, issue 10), gravity, DLVO and Brownian forces, wall
-    collisions and adsorption (SPEC 2-4, 8, 9), sub-stepped near walls
-    (issue 7), collide particle pairs (SPEC 5), then count deposition and
-    check the particle accounting (issue 7).
+    Each time step (move()): inject (physics.md, Injection), find the
+    particle-particle colloidal forces when on (physics.md, Sphere-sphere
+    forces, pairForces()), track with drag (hindered near walls), gravity, DLVO
+    and Brownian forces, wall collisions and adsorption (physics.md),
+    sub-stepped near walls, collide particle pairs (physics.md, Particle
+    collisions), then count deposition and check the particle accounting.
 
     Particle-particle forces (`colloidal { particleParticle true; }`): the
     sphere-sphere DLVO (and hydrophobic) forces of every pair within the
@@ -73,22 +73,25 @@ class colloidCloud
         //- Particle density [kg/m^3]
         const scalar rhop_;
 
-        //- Wall restitution (normal) and tangential damping, SPEC 4
+        //- Wall restitution (normal) and tangential damping, physics.md, Wall
+        //  collisions
         const scalar e_;
         const scalar mu_;
 
-        //- Fluid density [kg/m^3] and kinematic viscosity [m^2/s], SPEC 1
+        //- Fluid density [kg/m^3] and kinematic viscosity [m^2/s], physics.md,
+        //  Fluid
         const scalar rho_;
         const scalar nu_;
 
         //- Colloidal sub-dictionary (empty when absent)
         const dictionary colloidalDict_;
 
-        //- DLVO models, cutoff and force limit (SPEC 3)
+        //- DLVO models, cutoff and force limit (physics.md, Cutoff and force
+        //  limit)
         const colloidalForces colloidal_;
 
         //- Near-wall sub-stepping and the implicit (linearised) colloidal
-        //  force of the update (issue 7); off: the thesis's explicit force
+        //  force of the update; off: the thesis's explicit force
         const bool subStepping_;
 
         //- Normal displacement per sub-step <= subStepLength times
@@ -107,7 +110,7 @@ class colloidCloud
         //  force's own |F/(dF/dh)| (`force`)
         const bool forceScaleBound_;
 
-        //- Adsorption (SPEC 8)
+        //- Adsorption (physics.md, Adsorption and surface coverage)
         const bool adsorption_;
         const scalar H0_;
 
@@ -116,36 +119,38 @@ class colloidCloud
         //- Seed of the random generators
         const label seed_;
 
-        //- Brownian motion (SPEC 9)
+        //- Brownian motion (physics.md, Brownian motion)
         const brownianMotion brownian_;
 
-        //- Hydrodynamic wall corrections of drag and diffusion (issue 10)
+        //- Hydrodynamic wall corrections of drag and diffusion
         autoPtr<wallHydrodynamicsModel> hydrodynamics_;
 
-        //- Particle-particle collisions (SPEC 5)
+        //- Particle-particle collisions (physics.md, Particle collisions)
         autoPtr<collisionModel> collision_;
 
-        //- The pairs of the particle-particle forces (SPEC 3.3)
+        //- The pairs of the particle-particle forces (physics.md, Sphere-sphere
+        //  forces)
         pairNeighbours forceNeighbours_;
 
         //- The collision model's pair search, noting the particles as they
         //  end their move (null: none)
         pairNeighbours* const movedNotes_;
 
-        //- Injection (SPEC 7)
+        //- Injection (physics.md, Injection)
         autoPtr<injectionModel> injection_;
 
-        //- Two-way momentum coupling (SPEC 6)
+        //- Two-way momentum coupling (physics.md, Two-way coupling)
         momentumCoupling coupling_;
 
         //- The correction of the particles' own disturbance of the fluid
         //  velocity under two-way coupling
         selfInducedVelocity selfInduced_;
 
-        //- Particle accounting over the case's history (issue 7)
+        //- Particle accounting over the case's history
         particleAccounting accounting_;
 
-        //- Per-patch deposition table (SPEC 8)
+        //- Per-patch deposition table (physics.md, Adsorption and surface
+        //  coverage)
         depositionTable deposition_;
 
         //- Collisions in the last time step (all processors)
@@ -193,7 +198,7 @@ class colloidCloud
         void findAdsorbedPatches();
 
         //- Set every particle's particle-particle colloidal force Fp
-        //  (SPEC 3.3) from the current positions
+        //  (physics.md, Sphere-sphere forces) from the current positions
         void pairForces();
 
         //- Relink the particles in the order of their cells (counting sort,
@@ -291,7 +296,7 @@ public:
             //- Centre-to-wall distance within which a particle of radius a
             //  needs its nearest wall: the colloidal cutoff (h < cutoff*d)
             //  and the adsorption threshold (h <= H0*a).  Further away the
-            //  wall search does no work and reports no wall (issue 8).
+            //  wall search does no work and reports no wall.
             scalar wallReach(const scalar a) const
             {
                 // Round-off margin: h = distance - a is compared with the
@@ -299,7 +304,7 @@ public:
                 return (a + reachPerRadius_*a)*(1 + 1e-12);
             }
 
-            //- Near-wall sub-steps and implicit colloidal force (issue 7)
+            //- Near-wall sub-steps and implicit colloidal force
             bool subStepping() const
             {
                 return subStepping_ && colloidal_.active();
@@ -311,13 +316,15 @@ public:
 
             //- Colloidal force magnitude (positive repulsive) on a sphere of
             //  radius a at separation h: VdW + EDL, zero outside the cutoff,
-            //  clipped to the force limit (SPEC 3, Algorithm 4)
+            //  clipped to the force limit (physics.md, Cutoff and force limit,
+            //  Algorithm 4)
             scalar colloidalForce(const scalar h, const scalar a) const
             {
                 return colloidal_.force(h, a);
             }
 
-            //- True when a particle at separation h is adsorbed (SPEC 8)
+            //- True when a particle at separation h is adsorbed (physics.md,
+            //  Adsorption and surface coverage)
             bool adsorbs(const scalar h, const scalar a) const
             {
                 return adsorption_ && h <= H0_*a;

@@ -20,8 +20,9 @@ void Foam::colloidParticle::collideWithWall
     const colloidCloud& cloud
 )
 {
-    // SPEC 4: nw is the outward wall normal; only an approaching particle
-    // rebounds (Eq. 4.46), then the tangential part is damped (Eq. 4.48)
+    // physics.md, Wall collisions: nw is the outward wall normal; only an
+    // approaching particle rebounds (Eq. 4.46), then the tangential part is
+    // damped (Eq. 4.48)
     const scalar Un = U_ & nw;
     const vector Ut = U_ - Un*nw;
 
@@ -150,14 +151,15 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     const scalar rho = cloud.rho();
     const scalar nu = cloud.nu();
 
-    // Schiller-Naumann drag per unit mass, Eqs. 4.11-4.12 (SPEC 2 Decision)
+    // Schiller-Naumann drag per unit mass, Eqs. 4.11-4.12 (physics.md, Drag)
     const scalar Re = mag(Uc - U_)*d_/nu;
     const scalar ReFunc = Re > 0.01 ? 1 + 0.15*pow(Re, 0.687) : 1;
     const scalar Dc = (24*nu/d_)*ReFunc*0.75*rho/(d_*rhop);
 
     const scalar m = mass(rhop);
 
-    // Colloidal force of the nearest wall at the current position (SPEC 3)
+    // Colloidal force of the nearest wall at the current position (physics.md,
+    // Colloidal forces at a wall)
     updateResult result;
     result.wall = probeWall(cloud);
     const wallState& wall = result.wall;
@@ -165,7 +167,7 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     const wallHydrodynamicsModel::corrections& lambda = wall.lambda;
     const bool isotropic = lambda.perp == 1 && lambda.par == 1;
 
-    // Issue 10: drag as a tensor in the frame of the nearest wall: normal
+    // Drag as a tensor in the frame of the nearest wall: normal
     // Dc lambdaPerp (U_f,n - u_n), tangential Dc (f* U_f,t - lambdaPar u_t)
     const scalar Dn = Dc*lambda.perp;
     const scalar Dt = Dc*lambda.par;
@@ -177,14 +179,14 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     }
 
     // Eq. 4.7: explicit forces ("Su") in the numerator -- gravity, the
-    // wall's and the other particles' colloidal forces (SPEC 3, 3.3) --,
-    // drag implicit ("Sp"): Dt in every direction, Dn (and the colloidal
-    // Sp) normal.  A Brownian kick being spent is held apart (Ub_,
-    // brownianKick).
+    // wall's and the other particles' colloidal forces (physics.md, Colloidal
+    // forces at a wall; Sphere-sphere forces) --, drag implicit ("Sp"): Dt in
+    // every direction, Dn (and the colloidal Sp) normal.  A Brownian kick being
+    // spent is held apart (Ub_, brownianKick).
     const vector Su = U_ + dt*(DcUc + (1 - rho/rhop)*g + (Fc_ + Fp_)/m);
     U_ = Su/(1 + dt*Dt);
 
-    // Issue 7: where the force falls with h (dF/dh < 0, a restoring force)
+    // Where the force falls with h (dF/dh < 0, a restoring force)
     // it is linearised about this position over the next displacement,
     // F(h + tau u_n) ~ F + dF/dh tau u_n, tau the next sub-step: its
     // implicit part ("Sp") joins drag's in the normal direction.  Stable
@@ -219,10 +221,10 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
         U_ += ((Su & nWall)*(1/(1 + dt*Dn + Sp) - 1/(1 + dt*Dt)))*nWall;
     }
 
-    // SPEC 6: the fluid gains the momentum the drag took from the particle,
-    // m Dc (u_new - U_f) dt with the implicit velocity of Eq. 4.7 (4.15);
-    // near a wall m dt (Dt u + (Dn - Dt) u_n n - Dc (lambdaPerp U_f,n
-    // + f* U_f,t))
+    // physics.md, Two-way coupling: the fluid gains the momentum the drag took
+    // from the particle, m Dc (u_new - U_f) dt with the implicit velocity of
+    // Eq. 4.7 (4.15); near a wall m dt (Dt u + (Dn - Dt) u_n n - Dc (lambdaPerp
+    // U_f,n + f* U_f,t))
     if (cloud.coupling().twoWay())
     {
         vector dP;
@@ -280,7 +282,7 @@ void Foam::colloidParticle::brownianKick
         rnd, m*Dc, tau, n, lambda.perp, lambda.par
     );
 
-    // Issue 10: the drift of position-dependent diffusion,
+    // The drift of position-dependent diffusion,
     // zeta lambdaPerp dD_perp/dz = -k_B T lambdaPerp'/(a lambdaPerp), the
     // Ito correction of an overdamped step (Ermak & McCammon 1978).
     // Weighted by c/(1 + c), c = tau Dc lambdaPerp, the share of a kick
@@ -297,8 +299,8 @@ void Foam::colloidParticle::brownianKick
 
     // The velocity this force gives over tau with implicit drag (and the
     // implicit part of a restoring colloidal force, as in updateVelocity):
-    // the kick (SPEC 9: <dx^2> = 2 D tau per direction whatever tau Dc);
-    // after the sub-step the drag has relaxed it once more
+    // the kick (physics.md, Brownian motion: <dx^2> = 2 D tau per direction
+    // whatever tau Dc); after the sub-step the drag has relaxed it once more
     const scalar dn = 1 + cn + (wall.dFdh < 0 ? -wall.dFdh*tau*tau/m : 0);
     const scalar dt = 1 + ct;
     const vector Fbn = (Fb & n)*n;
@@ -472,7 +474,7 @@ bool Foam::colloidParticle::move
 
     const bool brownian = cloud.brownian().active();
 
-    // The wall as the first sub-step sees it, and (issue 7) the longest
+    // The wall as the first sub-step sees it, and the longest
     // sub-step from the state here (1: the whole step)
     wallState wall;
     scalar maxFraction = 1;
@@ -497,10 +499,10 @@ bool Foam::colloidParticle::move
     {
         scalar f = min(1 - stepFraction(), maxFraction);
 
-        // SPEC 9: the Brownian kick of a sub-step, drawn at its start for
-        // its length and spent over all of it, across face crossings and
-        // processor transfers, so that its displacement is sqrt(2 D tau) xi
-        // however the step is cut
+        // physics.md, Brownian motion: the Brownian kick of a sub-step, drawn
+        // at its start for its length and spent over all of it, across face
+        // crossings and processor transfers, so that its displacement is sqrt(2
+        // D tau) xi however the step is cut
         if (brownian)
         {
             const scalar left = kickEnd_ - stepFraction();
@@ -523,7 +525,8 @@ bool Foam::colloidParticle::move
 
         const vector displacement = f*trackTime*U_;
 
-        // SPEC 4: end this sub-step where the surface touches a wall
+        // physics.md, Wall collisions: end this sub-step where the surface
+        // touches a wall
         scalar lambda = 1;
         vector nw = Zero;
         const bool touches =
@@ -577,7 +580,8 @@ bool Foam::colloidParticle::move
 
         if (bridged || cloud.adsorbs(h_, radius()))
         {
-            // SPEC 8: immobilised in the primary minimum, kept in the cloud
+            // physics.md, Adsorption and surface coverage: immobilised in the
+            // primary minimum, kept in the cloud
             adsorbed_ = 1;
             adsorbedPatch_ = wall.patch;
             U_ = Zero;

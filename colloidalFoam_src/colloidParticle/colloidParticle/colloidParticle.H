@@ -6,11 +6,13 @@ Description
     A solid colloidal sphere tracked through an incompressible flow
     (after OpenFOAM's solidParticle).  Forces: Schiller-Naumann drag,
     net gravity (weight minus buoyancy), the colloidal (DLVO) force of
-    the nearest wall (SPEC 2-3) and, when on, of the other particles (SPEC
-    3.3, set by the cloud each step), combined in the drag-implicit update of
-    Eq. 4.7; with two-way coupling the drag momentum is returned to the
-    fluid cell (SPEC 6).  Wall collisions happen when the particle surface reaches a
-    wall (SPEC 4, Eqs. 4.46 and 4.48).  An adsorbed particle (SPEC 8)
+    the nearest wall (physics.md, Particle equation of motion; Colloidal forces
+    at a wall) and, when on, of the other particles (physics.md, Sphere-sphere
+    forces, set by the cloud each step), combined in the drag-implicit update of
+    Eq. 4.7; with two-way coupling the drag momentum is returned to the fluid
+    cell (physics.md, Two-way coupling).  Wall collisions happen when the
+    particle surface reaches a wall (physics.md, Wall collisions, Eqs. 4.46 and
+    4.48).  An adsorbed particle (physics.md, Adsorption and surface coverage)
     stays where it is and remembers the wall patch it adsorbed on.
 
 SourceFiles
@@ -55,7 +57,7 @@ class colloidParticle
             //- Colloidal force along n [N] (positive repulsive) and dF/dh
             scalar F = 0;
             scalar dFdh = 0;
-            //- Hydrodynamic wall corrections (issue 10)
+            //- Hydrodynamic wall corrections
             wallHydrodynamicsModel::corrections lambda;
         };
 
@@ -65,8 +67,9 @@ class colloidParticle
         //- Diameter [m]
         scalar d_;
 
-        //- 1 once adsorbed (SPEC 8), else 0 (beside d_: the pair search
-        //  reads the two alone from every particle)
+        //- 1 once adsorbed (physics.md, Adsorption and surface coverage), else
+        //  0 (beside d_: the pair search reads the two alone from every
+        //  particle)
         label adsorbed_;
 
         //- Index of the wall patch the particle adsorbed on, else -1
@@ -81,8 +84,9 @@ class colloidParticle
         //- Colloidal force at the end of the last step [N]
         vector Fc_;
 
-        //- Colloidal force of the other particles [N] (SPEC 3.3), from the
-        //  positions at the start of the step, held over the step
+        //- Colloidal force of the other particles [N] (physics.md,
+        //  Sphere-sphere forces), from the positions at the start of the step,
+        //  held over the step
         vector Fp_;
 
         //- Brownian kick being spent over its sub-step [m/s], what remains
@@ -101,8 +105,8 @@ class colloidParticle
         //- The nearest wall the last probe found (its patch, -1 when none
         //  within reach; notProbed when the particle has been created,
         //  transferred or transformed since): a step starts where the last
-        //  one ended, so its first probe would repeat the last one (issue
-        //  8).  Not the hydrodynamic corrections: they follow from h_.
+        //  one ended, so its first probe would repeat the last one.  Not the
+        //  hydrodynamic corrections: they follow from h_.
         vector wallNormal_;
         scalar wallForce_;
         scalar wallSlope_;
@@ -163,8 +167,8 @@ class colloidParticle
         //  trackTime long.  With sub-stepping the colloidal force is
         //  linearised in the normal direction where dF/dh < 0 (its implicit
         //  part goes to the denominator, as drag's).  Near a wall the drag
-        //  is a tensor (issue 10).  With two-way coupling the drag momentum
-        //  goes to the cloud (SPEC 6), into sourceCell.
+        //  is a tensor.  With two-way coupling the drag momentum
+        //  goes to the cloud (physics.md, Two-way coupling), into sourceCell.
         updateResult updateVelocity
         (
             colloidCloud& cloud,
@@ -175,11 +179,11 @@ class colloidParticle
             const scalar trackTime
         );
 
-        //- Draw the Brownian velocity kick of a sub-step tau long (SPEC 9)
-        //  at its start into Ub_: tau F_B/(m (1 + tau Dc lambda)) per wall
-        //  direction, F_B with variance 2 k_B T m Dc lambda/tau, plus the
-        //  drift of position-dependent diffusion (issue 10); UbAfter_: Ub_
-        //  relaxed by the drag over tau
+        //- Draw the Brownian velocity kick of a sub-step tau long (physics.md,
+        //  Brownian motion) at its start into Ub_: tau F_B/(m (1 + tau Dc
+        //  lambda)) per wall direction, F_B with variance 2 k_B T m Dc
+        //  lambda/tau, plus the drift of position-dependent diffusion;
+        //  UbAfter_: Ub_ relaxed by the drag over tau
         void brownianKick
         (
             colloidCloud& cloud,
@@ -205,14 +209,13 @@ class colloidParticle
         ) const;
 
         //- Longest sub-step [fraction of trackTime] from the wall state,
-        //  normal speed |un| and normal drag coefficient Dn [1/s] (issue 7
-        //  item 2): the normal displacement at most subStepLength*min(h,
-        //  decay length) (>= 0.1 nm or minSeparation); where dF/dh > 0
-        //  (treated explicitly) the stability bound
-        //  dt^2 dF/dh/m <= (4 + 2 dt Dn)/4; with Brownian motion, kicks
-        //  sigma = sqrt(2 D_perp dt) that change the colloidal energy by at
-        //  most subStepEnergy k_B T, |F| sigma + |dF/dh| sigma^2/2 <=
-        //  subStepEnergy k_B T; at least 1/maxSubSteps
+        //  normal speed |un| and normal drag coefficient Dn [1/s]: the normal
+        //  displacement at most subStepLength*min(h, decay length) (>= 0.1 nm
+        //  or minSeparation); where dF/dh > 0 (treated explicitly) the
+        //  stability bound dt^2 dF/dh/m <= (4 + 2 dt Dn)/4; with Brownian
+        //  motion, kicks sigma = sqrt(2 D_perp dt) that change the colloidal
+        //  energy by at most subStepEnergy k_B T, |F| sigma + |dF/dh| sigma^2/2
+        //  <= subStepEnergy k_B T; at least 1/maxSubSteps
         scalar subStepFraction
         (
             const colloidCloud& cloud,

@@ -135,12 +135,13 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
         np
     );
 
-    // The wall search reports no wall beyond a particle's reach (issue 8):
+    // The wall search reports no wall beyond a particle's reach:
     // the separation written is the exact one all the same
     const colloidCloud* cloud = dynamic_cast<const colloidCloud*>(&c);
     const bool exactH = cloud && cloud->needsWallDistance();
 
-    // The particle-particle force of the last step, when on (SPEC 3.3)
+    // The particle-particle force of the last step, when on (physics.md,
+    // Sphere-sphere forces)
     const bool writeFp = cloud && cloud->colloidal().particleParticle();
 
     label i = 0;

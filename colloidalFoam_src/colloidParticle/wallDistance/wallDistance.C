@@ -241,7 +241,7 @@ inline Foam::scalar Foam::wallDistance::faceDistance
     if (b.planar && footInside(f, b.normal, p))
     {
         // The foot of p on the face's plane: one dot product instead of a
-        // triangle fan (issue 8: most queries of a flat wall end here)
+        // triangle fan (most queries of a flat wall end here)
         const scalar s = (p - b.centre) & b.normal;
         nearest = p - s*b.normal;
         return mag(s);
@@ -320,8 +320,8 @@ void Foam::wallDistance::buildAllCandidates(const scalar reach) const
 {
     // Every cell's list at the first query's reach, at once: built lazily,
     // a few particles sweeping a large mesh would build a list in nearly
-    // every cell they enter, at many times the cost of their steps (issue
-    // 8: the cost per particle-step would grow with the mesh)
+    // every cell they enter, at many times the cost of their steps (the cost
+    // per particle-step would grow with the mesh)
     allBuilt_ = true;
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
@@ -513,7 +513,7 @@ bool Foam::wallDistance::nearestOnFlatWall
     nearestWall& result
 ) const
 {
-    // Issue 8: on a flat wall the face holding the foot of p decides alone:
+    // On a flat wall the face holding the foot of p decides alone:
     // no other face of the plane can be as near, and the other candidates
     // need not be looked at.  A face j of the plane does not overlap face
     // i, so its points are at least e (the foot's distance to the nearest

@@ -5,18 +5,19 @@ Class
 Description
     Nearest wall point and surface contact for colloidal particles.
 
-    The separation h of SPEC 3 is the distance from the particle centre to
-    the nearest point of any wall face, minus the radius.  nearest() returns
-    that point exactly (the triangle fan of face::nearestPoint); contact()
-    returns the fraction of a displacement after which the particle surface
-    touches a wall plane (SPEC 4: collisions at the surface, not the centre).
+    The separation h of physics.md, Nearest wall is the distance from the
+    particle centre to the nearest point of any wall face, minus the radius.
+    nearest() returns that point exactly (the triangle fan of
+    face::nearestPoint); contact() returns the fraction of a displacement after
+    which the particle surface touches a wall plane (physics.md, Wall
+    collisions: collisions at the surface, not the centre).
 
     The wall faces of all processors are gathered on every processor at
     construction, so a particle near a processor boundary finds its nearest
     wall even where that wall belongs to the neighbour: h, the colloidal
     force and the adsorption patch do not depend on the decomposition.
 
-    Search (issue 8).  Every query carries a reach: the centre-to-wall
+    Search.  Every query carries a reach: the centre-to-wall
     distance beyond which the caller needs nothing (the colloidal cutoff,
     the adsorption threshold; for contact the radius plus the displacement).
     Each mesh cell holds the wall faces within some reach of its bounding

@@ -3,13 +3,14 @@ Application
     colloidForceTable
 
 Description
-    Tabulate the DLVO (and hydrophobic, SPEC 9) forces and energies of a
-    case's constant/particleProperties `colloidal` dictionary (SPEC 3) against
-    surface separation h, with the solver's own code (colloidalForces):
-    the models' sphere-plate forces and energies, the force the particles
-    feel (cutoff and force limit applied) and, given a second diameter, the
-    sphere-sphere forces (SPEC 3.3).  Values are written with 17 significant
-    digits, so a double survives the round trip exactly.
+    Tabulate the DLVO (and hydrophobic, physics.md, Hydrophobic force) forces
+    and energies of a case's constant/particleProperties `colloidal` dictionary
+    (physics.md, Colloidal forces at a wall) against surface separation h, with
+    the solver's own code (colloidalForces): the models' sphere-plate forces and
+    energies, the force the particles feel (cutoff and force limit applied) and,
+    given a second diameter, the sphere-sphere forces (physics.md, Sphere-sphere
+    forces).  Values are written with 17 significant digits, so a double
+    survives the round trip exactly.
 
     Input, system/forceTableDict (or -dict <file>); options override it:
     \verbatim

@@ -3,7 +3,7 @@ Application
     stockParticleFoam
 
 Description
-    The yardstick of `pycolloid bench` (issue 8): the particles of a
+    The yardstick of `pycolloid bench`: the particles of a
     colloidalFoam case tracked by OpenFOAM's stock solidParticleCloud
     (Debian's libsolidParticle: drag, net gravity, wall rebound with e and
     mu) through the frozen flow U of the start time.  No fluid solve, no

@@ -4,7 +4,7 @@ Application
 
 Description
     Tabulate the hydrodynamic wall corrections of a case's
-    constant/particleProperties `wallHydrodynamics` dictionary (issue 10)
+    constant/particleProperties `wallHydrodynamics` dictionary
     against the gap ratio x = h/a, with the solver's own code
     (wallHydrodynamicsModel): lambdaPerp, lambdaPar, the shear-flow force
     factor f* and d lambdaPerp/dx, without the cutoff (the models

@@ -3,8 +3,8 @@ Class
     Foam::particleAccounting
 
 Description
-    Particle accounting of a cloud over the whole history of a case
-    (issue 7 item 4).  The identity
+    Particle accounting of a cloud over the whole history of a case.  The
+    identity
 
         initial + injected = inDomain + exited
 

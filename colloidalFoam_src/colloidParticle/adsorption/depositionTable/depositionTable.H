@@ -3,9 +3,10 @@ Class
     Foam::depositionTable
 
 Description
-    Adsorbed particles per wall patch and surface coverage (SPEC 8),
-    theta = sum of pi a^2 over the particles adsorbed on a patch / its area,
-    with the particle accounting, one row per time step in
+    Adsorbed particles per wall patch and surface coverage (physics.md,
+    Adsorption and surface coverage), theta = sum of pi a^2 over the particles
+    adsorbed on a patch / its area, with the particle accounting, one row per
+    time step in
 
         postProcessing/<cloud>/<startTime>/deposition.dat
 

@@ -3,7 +3,7 @@ Class
     Foam::brownianMotion
 
 Description
-    Brownian motion of the colloidal spheres (SPEC 9, issue 9 item 1), the
+    Brownian motion of the colloidal spheres (physics.md, Brownian motion), the
     `brownian` dictionary of constant/particleProperties:
     \verbatim
         brownian { active true; T 298.15; }

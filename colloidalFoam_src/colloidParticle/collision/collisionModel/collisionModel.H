@@ -3,9 +3,9 @@ Class
     Foam::collisionModel
 
 Description
-    Run-time selectable particle-particle collision model (SPEC 5), chosen
-    by the keyword `model` of the `collision` sub-dictionary of
-    constant/particleProperties (`none` when the dictionary is absent).
+    Run-time selectable particle-particle collision model (physics.md, Particle
+    collisions), chosen by the keyword `model` of the `collision` sub-dictionary
+    of constant/particleProperties (`none` when the dictionary is absent).
     The cloud calls collide() once per time step, after the particles moved.
 
 SourceFiles

@@ -4,11 +4,11 @@ Class
 
 Description
     Candidate pairs of spheres: the overlapping pairs, centres closer than
-    (d_i + d_j)/2 -- hard-sphere collisions (SPEC 5) -- or, with each
-    diameter inflated by the cutoff, the pairs within the cutoff of the
-    particle-particle forces (SPEC 3.3).
+    (d_i + d_j)/2 -- hard-sphere collisions (physics.md, Particle collisions) --
+    or, with each diameter inflated by the cutoff, the pairs within the cutoff
+    of the particle-particle forces (physics.md, Sphere-sphere forces).
 
-    The grid search (issue 8) bins the centres in a uniform grid whose bins
+    The grid search bins the centres in a uniform grid whose bins
     are at least the largest diameter wide, so an overlapping pair lies in
     the same or in adjacent bins.  The bin keys are radix-sorted (a row of
     bins along x is contiguous), and each particle is tested against its
@@ -23,7 +23,7 @@ Description
     It pairs the spheres it is given: pairNeighbours gives it this
     processor's particles and, in parallel, copies of the other
     processors' within reach, so pairs straddling a processor boundary are
-    found (issue 8 item 2).  Positions are not mapped across cyclic
+    found.  Positions are not mapped across cyclic
     patches: two particles overlapping across a cyclic patch are not paired
     (they are once both are on the same side).
 

@@ -94,7 +94,8 @@ Foam::label Foam::collisionModels::hardSphere::collide
         const label i = ij.first();
         const label j = ij.second();
 
-        // SPEC 5 Decision: approaching when (u1 - u2).(x1 - x2) < 0
+        // physics.md, Particle collisions: approaching when (u1 - u2).(x1 - x2)
+        // < 0
         if (((nb.U(i) - nb.U(j)) & (nb.x(i) - nb.x(j))) < 0)
         {
             Random rnd(cloud.pairRandom(nb.id(i), nb.id(j)));

@@ -4,17 +4,17 @@ Class
 
 Description
     Elastic hard-sphere collisions with an isotropically random
-    post-collision direction (SPEC 5; the thesis's Eqs. 4.63-4.73, after
-    Bird's DSMC).  Two particles collide when their centres are closer than
-    (d1 + d2)/2 and they approach, (u1 - u2).(x1 - x2) < 0 (SPEC 5
-    Decision).  The relative velocity keeps its magnitude and takes the
-    direction cos(theta) = 2 r1 - 1, phi = 2 pi r2 (4.63-4.64); the centre
-    of mass velocity is kept (4.68-4.73), so momentum and kinetic energy are
-    conserved to round-off.
+    post-collision direction (physics.md, Particle collisions; the thesis's Eqs.
+    4.63-4.73, after Bird's DSMC).  Two particles collide when their centres are
+    closer than (d1 + d2)/2 and they approach, (u1 - u2).(x1 - x2) < 0
+    (physics.md, Particle collisions).  The relative velocity keeps its
+    magnitude and takes the direction cos(theta) = 2 r1 - 1, phi = 2 pi r2
+    (4.63-4.64); the centre of mass velocity is kept (4.68-4.73), so momentum
+    and kinetic energy are conserved to round-off.
 
     Overlapping pairs come from pairNeighbours (the grid search of
     collisionPairs, O(N), and in parallel the other processors' particles
-    within reach: pairs straddling a processor boundary collide, issue 8)
+    within reach: pairs straddling a processor boundary collide)
     and are collided in order of the global ids (origProc, origId) of the
     pair, each after re-testing the approach with the velocities left by
     the collisions before it.  Each collision draws its direction from its

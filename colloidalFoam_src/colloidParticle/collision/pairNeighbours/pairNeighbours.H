@@ -4,11 +4,12 @@ Class
 
 Description
     The particles a pair computation sees, and their pairs: hard-sphere
-    collisions (SPEC 5) and particle-particle colloidal forces (SPEC 3.3).
+    collisions (physics.md, Particle collisions) and particle-particle colloidal
+    forces (physics.md, Sphere-sphere forces).
 
     gather() takes this processor's particles (all, or the mobile ones
     only) with their centres, diameters, velocities and global ids
-    (origProc, origId).  In a parallel run (issue 8 item 2) every processor
+    (origProc, origId).  In a parallel run every processor
     then sends every other one copies of its particles inside that
     processor's mesh bounding box grown by the pair reach (the largest
     search diameter of any processor), so a pair straddling a processor

@@ -3,10 +3,10 @@ Class
     Foam::momentumCoupling
 
 Description
-    Two-way momentum coupling (SPEC 6).  Over the particle sub-steps of a
-    time step each particle adds to its cell the momentum the drag gave the
-    fluid, m Dc (u_new - U_f) dt (Eq. 4.15 with the implicit velocity of
-    Eq. 4.7); source() turns the sum into the explicit acceleration
+    Two-way momentum coupling (physics.md, Two-way coupling).  Over the particle
+    sub-steps of a time step each particle adds to its cell the momentum the
+    drag gave the fluid, m Dc (u_new - U_f) dt (Eq. 4.15 with the implicit
+    velocity of Eq. 4.7); source() turns the sum into the explicit acceleration
     f = sum / (rho V_cell Delta t) of the momentum equation (Eq. 4.2).
     Off (`coupling { twoWay false; }`, the default) means one-way coupling.
 

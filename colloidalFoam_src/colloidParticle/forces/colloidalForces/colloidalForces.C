@@ -43,7 +43,7 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
     {
         FatalIOErrorInFunction(dict)
             << "particleParticle true needs the sphere-sphere form of the"
-            << " Van der Waals force (SPEC 3.3), but vanDerWaals "
+            << " Van der Waals force (physics.md, Sphere-sphere forces), but vanDerWaals "
             << vanDerWaals_->type() << " (Eq. 4.26) is a sphere-half-space"
             << " result with none.  With particleParticle true use"
             << " vanDerWaals none, Gregory or SchenkelKitchener (or set"

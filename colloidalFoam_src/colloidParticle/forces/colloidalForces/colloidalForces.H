@@ -3,15 +3,15 @@ Class
     Foam::colloidalForces
 
 Description
-    The DLVO particle-wall force of SPEC 3 as the solver applies it: the
-    run-time selected Van der Waals, double-layer and hydrophobic (SPEC 9)
-    models of the `colloidal` dictionary, summed, evaluated only for
-    0 < h < cutoff*d and clipped to |F| <= forceLimit (Algorithm 4 of the
-    thesis).  Shared by
+    The DLVO particle-wall force of physics.md, Colloidal forces at a wall as
+    the solver applies it: the run-time selected Van der Waals, double-layer and
+    hydrophobic (physics.md, Hydrophobic force) models of the `colloidal`
+    dictionary, summed, evaluated only for 0 < h < cutoff*d and clipped to |F|
+    <= forceLimit (Algorithm 4 of the thesis).  Shared by
     colloidCloud and the colloidForceTable utility, so the tabulated force
     is the one the particles feel.
 
-    Default force limit (issue 7): without `forceLimit` the force is held
+    Default force limit: without `forceLimit` the force is held
     at its value at the minimum separation hMin for 0 < h < hMin, so |F|
     never exceeds the models' force at hMin = 0.1 nm (key `minSeparation`),
     about an atomic radius.  Continuum DLVO is meaningless below it (the
@@ -22,10 +22,11 @@ Description
     given the clip alone applies (and the floor too if minSeparation is
     given).
 
-    Particle-particle forces (SPEC 3.3, 9; `particleParticle true`, default
-    false): the models' sphere-sphere forms, reduced radius a1 a2/(a1 + a2),
-    with the same floor and clip, for 0 < h < cutoff*(d1 + d2)/2.  Czarnecki
-    has no sphere-sphere form: refused at construction.
+    Particle-particle forces (physics.md, Sphere-sphere forces;
+    `particleParticle true`, default false): the models' sphere-sphere forms,
+    reduced radius a1 a2/(a1 + a2), with the same floor and clip, for 0 < h <
+    cutoff*(d1 + d2)/2.  Czarnecki has no sphere-sphere form: refused at
+    construction.
 
     Keys: vanDerWaals, doubleLayer, hydrophobic (default none), cutoff [diameters]
     (default 10), forceLimit [N] (default: see above), minSeparation [m],
@@ -54,17 +55,19 @@ class colloidalForces
         autoPtr<doubleLayerModel> doubleLayer_;
         autoPtr<hydrophobicModel> hydrophobic_;
 
-        //- Force evaluated only for 0 < h < cutoff*d (SPEC 3)
+        //- Force evaluated only for 0 < h < cutoff*d (physics.md, Cutoff and
+        //  force limit)
         const scalar cutoffDiameters_;
 
-        //- Clip of the colloidal force magnitude [N] (SPEC 3)
+        //- Clip of the colloidal force magnitude [N] (physics.md, Cutoff and
+        //  force limit)
         const scalar forceLimit_;
 
         //- Below this separation [m] the force keeps its value at it
         //  (0: no floor)
         const scalar minSeparation_;
 
-        //- Particle-particle forces on (SPEC 3.3)
+        //- Particle-particle forces on (physics.md, Sphere-sphere forces)
         const bool particleParticle_;
 
         //- Shortest decay length of the models [m]: the Debye length of
@@ -115,7 +118,7 @@ public:
         //  radius a at separation h: VdW + EDL + hydrophobic, zero outside
         //  0 < h < cutoff*d,
         //  held at its hMin value below hMin, clipped to the force limit
-        //  (SPEC 3, Algorithm 4)
+        //  (physics.md, Cutoff and force limit, Algorithm 4)
         scalar force(const scalar h, const scalar a) const;
 
         //- Whether particles exert colloidal forces on each other
@@ -126,8 +129,9 @@ public:
 
         //- Sphere-sphere force magnitude (positive repulsive) between
         //  spheres of radii a1, a2 at separation h: the models'
-        //  sphere-sphere forms (reduced radius, SPEC 3.3), zero outside
-        //  0 < h < cutoff*(a1 + a2), floored and clipped as force()
+        //  sphere-sphere forms (reduced radius, physics.md, Sphere-sphere
+        //  forces), zero outside 0 < h < cutoff*(a1 + a2), floored and clipped
+        //  as force()
         scalar forceSphereSphere
         (
             const scalar h,

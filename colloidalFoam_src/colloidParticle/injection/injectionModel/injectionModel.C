@@ -421,7 +421,7 @@ Foam::label Foam::injectionModel::inject
     {
         U[i] = velocityMean_ + sigmaU*rnd.GaussNormal<vector>();
 
-        // SPEC 7: diameters are never <= 0
+        // physics.md, Injection: diameters are never <= 0
         label tries = 0;
         do
         {

@@ -3,8 +3,8 @@ Class
     Foam::injectionModel
 
 Description
-    Run-time selectable injection of new particles (SPEC 7), chosen by the
-    keyword `model` of the `injection` sub-dictionary of
+    Run-time selectable injection of new particles (physics.md, Injection),
+    chosen by the keyword `model` of the `injection` sub-dictionary of
     constant/particleProperties (`none` when absent).  A model decides how
     many particles enter over a time step (count()); this base class gives
     each one (in this order of random draws):

@@ -3,11 +3,11 @@ Class
     Foam::injectionModels::perStep
 
 Description
-    The thesis's per-step injection (SPEC 7): every time step that starts in
-    [start, end) injects N particles, N = max(0, floor(X + u)) with
-    X ~ normal(countMean, countVariance) and u uniform in [0, 1) (stochastic
-    rounding: E[N] = countMean unless the clip at 0 bites, i.e. unless
-    countMean < ~3 sqrt(countVariance)).  The rate per second is
+    The thesis's per-step injection (physics.md, Injection): every time step
+    that starts in [start, end) injects N particles, N = max(0, floor(X + u))
+    with X ~ normal(countMean, countVariance) and u uniform in [0, 1)
+    (stochastic rounding: E[N] = countMean unless the clip at 0 bites, i.e.
+    unless countMean < ~3 sqrt(countVariance)).  The rate per second is
     countMean/dt, so it depends on the time step.
 
     Keys: countMean, countVariance, and those of injectionModel.

@@ -3,9 +3,9 @@ Class
     Foam::injectionModels::poisson
 
 Description
-    Poisson arrivals at a rate per second (SPEC 7): the count over a time
-    step is Poisson(rate * the overlap of [t0, t0 + dt] with [start, end]),
-    so the injection rate does not depend on dt.
+    Poisson arrivals at a rate per second (physics.md, Injection): the count
+    over a time step is Poisson(rate * the overlap of [t0, t0 + dt] with [start,
+    end]), so the injection rate does not depend on dt.
 
     Keys: rate [1/s], and those of injectionModel.
 

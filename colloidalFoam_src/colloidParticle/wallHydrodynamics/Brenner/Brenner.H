@@ -3,11 +3,10 @@ Class
     Foam::wallHydrodynamicsModels::Brenner
 
 Description
-    Closed forms of the exact sphere-wall solutions (`model Brenner;`,
-    issue 10), the twins of pycolloid.physics (wall_drag_normal,
-    wall_drag_normal_derivative, wall_drag_parallel,
-    wall_shear_force_factor; same constants, same order of operations), with
-    x = h/a:
+    Closed forms of the exact sphere-wall solutions (`model Brenner;`), the
+    twins of pycolloid.physics (wall_drag_normal, wall_drag_normal_derivative,
+    wall_drag_parallel, wall_shear_force_factor; same constants, same order of
+    operations), with x = h/a:
         lambdaPerp = 1/x + (1/5) ln(1 + 1/x)
                      + (C0 + c1 x + c2 x^2 + c3 x^3)/(1 + d1 x + d2 x^2 + c3 x^3)
     a fit to Brenner's (1961) series with the lubrication limit a/h

@@ -3,7 +3,7 @@ Class
     Foam::wallHydrodynamicsModel
 
 Description
-    Run-time selectable hydrodynamic wall corrections of the drag (issue 10),
+    Run-time selectable hydrodynamic wall corrections of the drag,
     the `wallHydrodynamics` dictionary of constant/particleProperties:
     \verbatim
         wallHydrodynamics

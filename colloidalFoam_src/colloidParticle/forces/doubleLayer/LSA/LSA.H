@@ -4,7 +4,8 @@ Class
 
 Description
     Electric double-layer force in the linear superposition approximation
-    (`doubleLayer LSA;`, SPEC 3.2), gamma = tanh(y/4), x = kappa h:
+    (`doubleLayer LSA;`, physics.md, Electric double layer), gamma = tanh(y/4),
+    x = kappa h:
         sphere-plate force   Eq. 4.37 -> 4.38
             F = 128 pi a gamma_p gamma_w (n kT/kappa) e^-x
         energy (its Derjaguin integral, F = -dV/dh)

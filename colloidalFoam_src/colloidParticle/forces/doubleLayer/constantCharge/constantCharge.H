@@ -5,7 +5,8 @@ Class
 Description
     Electric double-layer force at constant surface charge, linear
     Poisson-Boltzmann (Gregory 1975) with Derjaguin's approximation
-    (`doubleLayer constantCharge;`, SPEC 3.2), x = kappa h:
+    (`doubleLayer constantCharge;`, physics.md, Electric double layer), x =
+    kappa h:
         sphere-plate force   Eq. 4.28 -> 4.33
             F = 2 pi a (n kT/kappa) [(yp^2 + yw^2)(coth x - 1) + 2 yp yw/sinh x]
         sphere-sphere force  Eq. 4.32: a -> a1 a2/(a1 + a2), yw -> yp.
@@ -13,8 +14,8 @@ Description
     (Wiese-Healy 1970), so F = -dV/dh exactly:
         V = 2 pi a (n kT/kappa^2)
             [-(yp^2 + yw^2) ln(1 - e^-2x) + 2 yp yw ln((1 + e^-x)/(1 - e^-x))]
-    Hyperbolic functions in exponential form (SPEC 3.2 numerics):
-    1/sinh x = 2e^-x/(1 - e^-2x), coth x - 1 = 2e^-2x/(1 - e^-2x), so
+    Hyperbolic functions in exponential form (physics.md, Electric double
+    layer): 1/sinh x = 2e^-x/(1 - e^-2x), coth x - 1 = 2e^-2x/(1 - e^-2x), so
     nothing overflows for kappa h of thousands.
 
     constantPotential (Eq. 4.36) differs only in the sign of the

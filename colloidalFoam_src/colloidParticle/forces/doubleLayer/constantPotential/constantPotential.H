@@ -5,11 +5,12 @@ Class
 Description
     Electric double-layer force at constant surface potential, linear
     Poisson-Boltzmann (Gregory 1975) with Derjaguin's approximation
-    (`doubleLayer constantPotential;`, SPEC 3.2), x = kappa h:
+    (`doubleLayer constantPotential;`, physics.md, Electric double layer), x =
+    kappa h:
         sphere-plate force   Eq. 4.35 -> 4.36
             F = 2 pi a (n kT/kappa) [(yp^2 + yw^2)(1 - coth x) + 2 yp yw/sinh x]
         sphere-sphere force  Eq. 4.34 with the "- 1" after coth restored
-            (SPEC 3.3 Decision): a -> a1 a2/(a1 + a2), yw -> yp.
+            (physics.md, Sphere-sphere forces): a -> a1 a2/(a1 + a2), yw -> yp.
     The energy is the Derjaguin integral V = int_h^inf F dh'
     (Hogg-Healy-Fuerstenau 1966), so F = -dV/dh exactly:
         V = 2 pi a (n kT/kappa^2)

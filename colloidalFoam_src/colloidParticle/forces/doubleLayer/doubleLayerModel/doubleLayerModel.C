@@ -31,7 +31,8 @@ Foam::autoPtr<Foam::doubleLayerModel> Foam::doubleLayerModel::New
 }
 
 
-// CODATA 2018 constants (SPEC, exact where defined)
+// CODATA 2018 constants (physics.md, Conventions and constants; exact where
+// defined)
 namespace
 {
     constexpr Foam::scalar kBoltzmann = 1.380649e-23;      // [J/K]

@@ -4,10 +4,11 @@ Class
 
 Description
     Run-time selectable electric double-layer force between a colloidal
-    sphere and a plane wall (SPEC 3.2, Gregory 1975, linear Poisson-Boltzmann
-    with the Derjaguin approximation), and between two spheres (SPEC 3.3).
-    Selected by the keyword `doubleLayer` in the `colloidal` sub-dictionary
-    of constant/particleProperties.  Forces are positive for repulsion.
+    sphere and a plane wall (physics.md, Electric double layer, Gregory 1975,
+    linear Poisson-Boltzmann with the Derjaguin approximation), and between two
+    spheres (physics.md, Sphere-sphere forces). Selected by the keyword
+    `doubleLayer` in the `colloidal` sub-dictionary of
+    constant/particleProperties.  Forces are positive for repulsion.
 
     The electrolyte (concentration, valence, T, epsilonR, zetaParticle,
     zetaWall) is read by the concrete models through readElectrolyte().
@@ -36,7 +37,7 @@ public:
     {
         //- Ion number density n = 1000 c N_A [1/m^3]
         scalar n;
-        //- Debye parameter kappa [1/m] (SPEC 3.2)
+        //- Debye parameter kappa [1/m] (physics.md, Electric double layer)
         scalar kappa;
         //- Thermal energy k_B T [J]
         scalar kT;
@@ -82,7 +83,8 @@ public:
         //- Sphere-plate interaction energy [J]
         virtual scalar energy(const scalar h, const scalar a) const = 0;
 
-        //- Sphere-sphere force [N] for radii a1, a2 (SPEC 3.3)
+        //- Sphere-sphere force [N] for radii a1, a2 (physics.md, Sphere-sphere
+        //  forces)
         virtual scalar forceSphereSphere
         (
             const scalar h,

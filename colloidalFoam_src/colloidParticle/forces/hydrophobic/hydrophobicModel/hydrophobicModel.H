@@ -4,9 +4,9 @@ Class
 
 Description
     Run-time selectable hydrophobic force between a colloidal sphere and a
-    plane wall (SPEC 9, thesis Eqs. 4.39-4.41), and between two spheres
-    (Derjaguin: the reduced radius a1 a2/(a1 + a2)).  Selected by the
-    keyword `hydrophobic` in the `colloidal` sub-dictionary of
+    plane wall (physics.md, Hydrophobic force, thesis Eqs. 4.39-4.41), and
+    between two spheres (Derjaguin: the reduced radius a1 a2/(a1 + a2)).
+    Selected by the keyword `hydrophobic` in the `colloidal` sub-dictionary of
     constant/particleProperties (none | exponential | powerLaw |
     doubleExponential), the third force family of colloidalForces beside
     Van der Waals and the double layer.  Surface-force-apparatus forms F/R

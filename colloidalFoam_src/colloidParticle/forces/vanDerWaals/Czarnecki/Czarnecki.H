@@ -4,8 +4,8 @@ Class
 
 Description
     Retarded Van der Waals interaction of a sphere and a half-space after
-    Czarnecki (`vanDerWaals Czarnecki;`, SPEC 3.1): energy Eq. 4.26 and
-    force -dV/dh Eq. 4.27, with the coefficients
+    Czarnecki (`vanDerWaals Czarnecki;`, physics.md, Van der Waals): energy Eq.
+    4.26 and force -dV/dh Eq. 4.27, with the coefficients
     c1 = 2.45 lambda/(60 pi), c2 = 2.17 lambda^2/(720 pi^2),
     c3 = 0.59 lambda^3/(5040 pi^3).  Each bracket of 4.26/4.27 is a
     difference of near-equal terms for h >> a; it is evaluated over a common

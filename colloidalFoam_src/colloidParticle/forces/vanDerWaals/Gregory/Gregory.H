@@ -4,12 +4,13 @@ Class
 
 Description
     Retarded Van der Waals interaction of Gregory (1981), b = 5.32
-    (`vanDerWaals Gregory;`, SPEC 3.1):
+    (`vanDerWaals Gregory;`, physics.md, Van der Waals):
         sphere-plate energy  Eq. 4.19 (a2 -> inf)
             V = -A a/(6 h) [1 - (b h/lambda) ln(1 + lambda/(b h))]
         sphere-plate force   Eq. 4.21
             F = -A a/(6 h^2) / (1 + b h/lambda)
-        sphere-sphere force  Eq. 4.20: a -> a1 a2/(a1 + a2) (SPEC 3.3).
+        sphere-sphere force  Eq. 4.20: a -> a1 a2/(a1 + a2) (physics.md,
+        Sphere-sphere forces).
     A near-field model (h < lambda/pi, h << a).
 
     Keys of the `colloidal` dictionary: hamaker [J], wavelength [m]

@@ -4,7 +4,8 @@ Class
 
 Description
     Retarded Van der Waals interaction of Schenkel and Kitchener (1960)
-    (`vanDerWaals SchenkelKitchener;`, SPEC 3.1, 3.3), with p = c h/lambda:
+    (`vanDerWaals SchenkelKitchener;`, physics.md, Van der Waals; Sphere-sphere
+    forces), with p = c h/lambda:
         energy  V = -A a/(6 h) / (1 + p)
         force   F = -dV/dh = -A a/(6 h^2) (1 + 2 p)/(1 + p)^2
     Sphere-plate (Eq. 4.25, wall part): c = 14, radius a.

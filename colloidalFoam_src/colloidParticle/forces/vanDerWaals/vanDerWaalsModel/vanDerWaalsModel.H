@@ -4,10 +4,10 @@ Class
 
 Description
     Run-time selectable Van der Waals force between a colloidal sphere and a
-    plane wall (SPEC 3.1), and between two spheres (SPEC 3.3).  Selected by
-    the keyword `vanDerWaals` in the `colloidal` sub-dictionary of
-    constant/particleProperties.  Forces are positive for repulsion, so
-    attractive Van der Waals forces are negative.
+    plane wall (physics.md, Van der Waals), and between two spheres (physics.md,
+    Sphere-sphere forces).  Selected by the keyword `vanDerWaals` in the
+    `colloidal` sub-dictionary of constant/particleProperties.  Forces are
+    positive for repulsion, so attractive Van der Waals forces are negative.
 
 SourceFiles
     vanDerWaalsModel.C
@@ -64,7 +64,8 @@ public:
         //- False for a model with no sphere-sphere form (Czarnecki)
         virtual bool hasSphereSphere() const { return true; }
 
-        //- Sphere-sphere force [N] for radii a1, a2 (SPEC 3.3)
+        //- Sphere-sphere force [N] for radii a1, a2 (physics.md, Sphere-sphere
+        //  forces)
         virtual scalar forceSphereSphere
         (
             const scalar h,
