@@ -800,6 +800,11 @@ class _Parser:
         found_text = f"found {found!r}" if found else "found the end of the file"
         return FoamFileError(f"{self.where}:{line}: expected {expected}, {found_text}")
 
+    def count_error(self, announced: int, held: int, noun: str, pos: int) -> FoamFileError:
+        """A list whose length differs from the count written before it."""
+        line = self.text.count("\n", 0, pos) + 1
+        return FoamFileError(f"{self.where}:{line}: the list announces {announced} {noun} but holds {held}")
+
     def skip(self) -> None:
         self.pos = _SKIP_RE.match(self.text, self.pos).end()  # type: ignore[union-attr]
         if self.text.startswith("/*", self.pos):
@@ -974,7 +979,7 @@ class _Parser:
             if result is None:
                 raise self.error(f"a list of {'labels' if element[1] == 'i' else 'numbers'}", start)  # type: ignore[index]
         if count is not None and _length(result) != count and not _is_entry_list(result, count):
-            err = self.error(f"{count} list elements as announced, found {_length(result)}", start)
+            err = self.count_error(count, _length(result), "elements", start)
             raise _CountMismatch(str(err))
         return result
 
@@ -1148,7 +1153,7 @@ class _Parser:
             floats = np.array(vecs, dtype=np.float64).reshape(-1, width)
             labels = np.array(labs, dtype=np.int64).reshape(-1, nlabels)
         if count is not None and len(floats) != count:
-            raise self.error(f"{count} particles as announced, found {len(floats)}", start)
+            raise self.count_error(count, len(floats), "particles", start)
         return _cloud_result(self.cloud, floats, labels)
 
     def fast_records(self, width: int, nlabels: int) -> tuple[np.ndarray, np.ndarray] | tuple[None, None]:

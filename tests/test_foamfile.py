@@ -415,7 +415,7 @@ def test_header_class_types_the_body(text: str, body: np.ndarray) -> None:
         ("a div(b;", "balanced parentheses", 1),
         ("}", "expected a value", 1),
         ("FoamFile{class vectorField;}\n2{(1 2 3)", "'}' closing the uniform list", 2),
-        ("FoamFile{class scalarField;}\n3(1 2)", "3 list elements as announced, found 2", 2),
+        ("FoamFile{class scalarField;}\n3(1 2)", "the list announces 3 elements but holds 2", 2),
         ("FoamFile{class labelField;}\n2(1 2.5)", "a list of labels", 2),
         ("FoamFile{class vectorField;}\n2(1 2)", "a list of numbers", 2),
         ("a nonuniform List<vector> 2(1 2);", "a list of numbers", 1),
@@ -767,7 +767,7 @@ def test_read_ascii_coordinates() -> None:
 @pytest.mark.parametrize(
     ("body", "message"),
     [
-        ("2\n(\n(0.1 0.2 0.3) 0\n)\n", "2 particles as announced, found 1"),
+        ("2\n(\n(0.1 0.2 0.3) 0\n)\n", "the list announces 2 particles but holds 1"),
         ("1\n(\n(0.1 0.2) 0\n)\n", "a particle written as \\(x y z\\) celli"),
         ("1\n(\n(0.1 0.2 0.3) 0.5\n)\n", "a label"),
         ("1\n(\n(0.1 0.2 0.3) 0\n", "a particle written as"),
