@@ -79,11 +79,11 @@ def _run(args: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
 def test_cases_cover_spec_11() -> None:
     names = set(_case_names())
     assert {f"wall_e{e}_mu{m}" for e, m in ((1, 0), (0, 1), (0, 0), (1, 1))} <= names
-    assert {"pcoll_headon", "pcoll_offset", "deposition", "deposition_long", "leveque", "default"} <= names
+    assert {"pcoll_headon", "pcoll_offset", "deposition", "deposition_long", "leveque", "default", "attachment"} <= names
     assert {f"drag_{d}_m{n}" for d in ("d0p1um", "d1um", "d10um") for n in (10, 20, 40)} <= names
     assert len([n for n in names if n.startswith("capture_")]) == 27
     assert {f"micro{i}" for i in range(1, 9)} <= names
-    assert len(names) == 54
+    assert len(names) == 55
 
 
 def test_generated_scenes_are_up_to_date() -> None:
