@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +42,7 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
     fav = {p.wall: p.theory["continuum"] for p in points if p.concentration == s.favourable}
     lowest = min(p.theory["continuum"] / fav[p.wall] for p in points)
     assert 1e-3 <= lowest <= 1e-2  # down to where alpha ~ 1e-3
+    checked = 0
     for p in points:
         window = p.end - p.t0
         assert window / (2 * s.write_interval) == pytest.approx(round(window / (2 * s.write_interval)))
@@ -50,6 +52,8 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
         if window < s.max_window:  # the window reaches the target error at the expected rate
             target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
             assert 1 / math.sqrt(expected) <= target * (1 + 1e-9)
+            checked += 1
+    assert checked >= len(points) // 2  # most windows are sized by their error, not by the cap
 
 
 def test_the_top_wall_is_the_bottom_wall_with_gravity_reversed(quick_points: list[attachment.Point]) -> None:
@@ -59,6 +63,9 @@ def test_the_top_wall_is_the_bottom_wall_with_gravity_reversed(quick_points: lis
     # Gravity pulls towards the bottom wall: it collects more than the top one, by a few per cent
     ratio = bottom.theory["continuum"] / top.theory["continuum"]
     assert 1.005 < ratio < 1.1
+    # ... and gravity makes the difference: weightless, the same wall collects between the two
+    weightless = replace(bottom.scene, fluid=replace(bottom.scene.fluid, gravity=(0.0, 0.0, 0.0)))
+    assert top.theory["continuum"] < attachment.theory(weightless)["continuum"] < bottom.theory["continuum"]
 
 
 def test_the_supply_layer_misses_under_a_thousandth(quick_points: list[attachment.Point]) -> None:

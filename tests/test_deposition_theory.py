@@ -13,6 +13,7 @@ from pycolloid import physics
 from pycolloid.errors import PycolloidError
 from pycolloid.physics import deposition as dep
 from pycolloid.scene import Scene
+from pycolloid.supply import leak_share
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "cases" / "deposition" / "scene.toml"
@@ -121,9 +122,16 @@ def test_particles_are_conserved_and_the_scenes_injection_by_volume_feeds_the_wa
 
 
 def test_supply_layer_share_falls_with_the_layer(scene: Scene) -> None:
-    shares = [dep.supply_layer_share(scene, t, flux_weighted=True, wall_hydrodynamics=True)["bottom"]
-              for t in (5e-6, 10e-6, 20e-6)]
-    assert 1.0 > shares[0] > shares[1] > shares[2] >= 0.0
+    layers = (5e-6, 10e-6, 20e-6)
+    shares = [dep.supply_layer_share(scene, t, flux_weighted=True, wall_hydrodynamics=True)["bottom"] for t in layers]
+    # Independently, Leveque's capture probability (pycolloid.supply.leak_share) for point particles in the
+    # wall's shear: the interactions and the radius move the share by some 10-25 % where it matters
+    d_inf = physics.stokes_einstein(0.5e-6, nu=9e-7, rho=1000.0, T=298.15)
+    delta = (9 * d_inf * 0.01 / physics.poiseuille_wall_shear_rate(0.02, 3e-4)) ** (1 / 3)  # the scene's 10 mm wall
+    leveque = [leak_share(t / delta) for t in layers]
+    for share, expected in zip(shares[:2], leveque[:2]):
+        assert share == pytest.approx(expected, rel=0.3)
+    assert 0.0 <= shares[2] < 1e-12  # 3.3 delta: nothing reaches the wall from beyond
     assert 1e-4 < shares[1] < 1e-2  # delta(10 mm) = 6 um: a 10 um layer misses about 0.1 %
 
 
