@@ -208,8 +208,8 @@ def local_speed(scene: Scene, point: np.ndarray) -> float:
         return speed
     axis = walls[0].axis
     gap = float(scene.geometry.lengths[axis])
-    eta = min(max((float(point[axis]) - float(scene.geometry.lower[axis])) / gap, 0.0), 1.0)
-    return 6 * speed * eta * (1 - eta)
+    y = min(max(float(point[axis]) - float(scene.geometry.lower[axis]), 0.0), gap)
+    return float(physics.poiseuille_profile(y, gap, speed))
 
 
 def residence_time(scene: Scene) -> float:

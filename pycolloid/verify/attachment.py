@@ -252,7 +252,7 @@ def counting_start(scene: Scene, s: Settings) -> float:
     inlet = dep.scene_inlet(scene)
     length = scene.geometry.lengths[0] - inlet.x2
     a = dep.scene_radius(scene)
-    D = physics.K_B * scene.colloidal.T / (6 * math.pi * scene.fluid.nu * scene.fluid.rho * a)
+    D = physics.stokes_einstein(2 * a, nu=scene.fluid.nu, rho=scene.fluid.rho, T=scene.colloidal.T)
     _, gap, speed = dep._channel(scene)
     shear = dep.poiseuille_wall_shear_rate(speed, gap)
     need = s.transient * length / (shear * float(dep.leveque_thickness(length, D, shear)))

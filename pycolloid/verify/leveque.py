@@ -70,6 +70,7 @@ from matplotlib.figure import Figure as MplFigure
 
 from pycolloid import physics
 from pycolloid.results import load_case
+from pycolloid.supply import poiseuille_flux_below
 from pycolloid.verify.common import (
     CaseJob,
     ExperimentResult,
@@ -111,9 +112,7 @@ LAYER_MIN = 2.0  # injected layer top / delta(L)
 
 def layer_flow(y0: float, y1: float, gap: float, mean_velocity: float) -> float:
     """∫ u dy over y0 .. y1 [m²/s] of the Poiseuille profile: the flow rate per unit width of a layer."""
-    def F(y: float) -> float:
-        return 6.0 * mean_velocity * (y**2 / (2 * gap) - y**3 / (3 * gap**2))
-    return F(y1) - F(y0)
+    return mean_velocity * gap * (poiseuille_flux_below(y1, gap) - poiseuille_flux_below(y0, gap))
 
 
 @dataclass(frozen=True)
