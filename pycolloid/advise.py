@@ -174,6 +174,8 @@ def acceleration_advice(scene: Scene) -> list[str]:
     fluid, inj, ph = scene.fluid, scene.injection, scene.physics
     if fluid.frozen:
         lines.append("fluid frozen as written (fluid.frozen): never solved")
+    elif fluid.solve_every_step:
+        lines.append("fluid solved at every step (fluid.solve_every_step): never frozen")
     elif fluid.inlet_velocity is not None or any(fluid.initial_velocity):
         step = f" at steady_dt = {fluid.steady_dt:g} s" if fluid.steady_dt else ""
         lines.append(f"fluid solved until steady{step}, then frozen (solveFluid auto: residuals < 1e-4, "

@@ -166,6 +166,9 @@ class Fluid:
     frozen: bool = False  # never solve the fluid: the flow stays as written (solveFluid false)
     #: Time step while the flow is solved until steady (steadyFlow deltaT) [s]; None: the run's dt
     steady_dt: float | None = None
+    #: Solve the fluid at every step, steady or not (solveFluid true): the reference set-up the
+    #: steady-flow freeze is measured against
+    solve_every_step: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -834,7 +837,8 @@ def _mesh(sec: _Section | None) -> Mesh | None:
     return Mesh(cells, grading)  # type: ignore[arg-type]
 
 
-FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity", "profile", "frozen", "steady_dt")
+FLUID_KEYS = ("nu", "rho", "gravity", "inlet_velocity", "initial_velocity", "profile", "frozen", "steady_dt",
+              "solve_every_step")
 
 
 def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
@@ -849,7 +853,8 @@ def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
     profile = sec.choice("profile", FLOW_PROFILES, "uniform")
     frozen = sec.boolean("frozen", False)
     steady_dt = sec.number("steady_dt", None, POSITIVE, "s")
-    if None in (nu, rho, gravity, initial, profile, frozen) or inlet is False:
+    every_step = sec.boolean("solve_every_step", False)
+    if None in (nu, rho, gravity, initial, profile, frozen, every_step) or inlet is False:
         return None
     if profile == "poiseuille" and not _poiseuille_ok(sec, geometry, inlet):
         return None
@@ -857,7 +862,12 @@ def _fluid(sec: _Section | None, geometry: Geometry | None) -> Fluid | None:
         sec.problems.add(sec.key("steady_dt"), steady_dt, "a frozen flow is never solved",
                          "no steady_dt, or frozen = false (solved until steady, then frozen)")
         return None
-    return Fluid(nu, rho, gravity, inlet, initial, profile, frozen, steady_dt)  # type: ignore[arg-type]
+    if every_step and (frozen or steady_dt is not None):
+        clash = "frozen" if frozen else "steady_dt"
+        sec.problems.add(sec.key("solve_every_step"), True, f"a flow solved at every step is never frozen ({clash} is set)",
+                         f"solve_every_step = false, or no {clash}")
+        return None
+    return Fluid(nu, rho, gravity, inlet, initial, profile, frozen, steady_dt, every_step)  # type: ignore[arg-type]
 
 
 def _poiseuille_ok(sec: _Section, geometry: Geometry | None, inlet: Vec3 | None) -> bool:
