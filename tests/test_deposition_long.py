@@ -19,6 +19,7 @@ from pycolloid.errors import SceneError
 from pycolloid.foamenv import run_tool
 from pycolloid.scene import Scene
 from pycolloid.supply import leak_share, poiseuille_flux_below, supply_layer
+from pycolloid.verify import deposition_long
 
 CLOUD = "colloidCloud"
 GAP, LENGTH, WIDTH, SPEED = 0.3e-3, 2e-3, 0.1e-3, 0.02
@@ -109,6 +110,9 @@ def test_leak_share_falls_with_the_layer() -> None:
     ("injection", {"supply_layer": 1e-7}, "deposition from beyond the layer would be"),
     ("injection", {"supply_layer": "auto", "flux_weighted": False}, "needs flux_weighted = true"),
     ("fluid", {"frozen": True, "steady_dt": 1e-3}, "a frozen flow is never solved"),
+    ("fluid", {"solve_every_step": True, "frozen": True}, "a flow solved at every step is never frozen"),
+    ("fluid", {"solve_every_step": True, "steady_dt": 1e-3}, "a flow solved at every step is never frozen"),
+    ("fluid", {"solve_every_step": "yes"}, "solve_every_step"),
     ("physics", {"brownian_bridge": True}, "brownian = true and adsorption = true"),
 ])
 def test_bad_input_is_refused(section: str, values: dict[str, Any], needle: str, tmp_path: Path) -> None:
@@ -196,3 +200,52 @@ def test_advise_reports_the_accelerations() -> None:
     assert "fluid solved until steady at steady_dt = 0.001 s, then frozen" in lines
     assert "supply layer: surfaces within 1.09e-05 m of a wall, 0.008133 of the inflow (488 of 6e+04" in lines
     assert "deposition from beyond it 0.0001" in lines and "Brownian-bridge capture test on" in lines
+
+
+@pytest.mark.solver
+def test_a_flow_solved_every_step_is_never_frozen(solver: Path, tmp_path: Path) -> None:
+    """fluid.solve_every_step: the reference set-up solves the developed flow at each of its 100 steps."""
+    log = run(channel(fluid={"solve_every_step": True}), tmp_path / "c")
+    assert "frozen" not in log.split("Starting time loop")[-1].lower()
+    assert log.count("Solving for Ux") == 100
+
+
+def test_cost_per_second_reads_the_second_half_of_the_log(tmp_path: Path) -> None:
+    """CPU seconds per simulated second from the solver's step lines, over the second half of the run."""
+    steps = "".join(f"Time = {t:g}\n\nCloud: particles 1\nExecutionTime = {cpu:g} s  ClockTime = 1 s\n\n"
+                    for t, cpu in [(1, 0.5), (2, 1.0), (3, 4.0), (4, 7.0)])
+    (tmp_path / "log.colloidalFoam").write_text("Starting time loop\n\n" + steps)
+    t, cpu = deposition_long.cpu_times(tmp_path)
+    assert list(t) == [1, 2, 3, 4] and list(cpu) == [0.5, 1.0, 4.0, 7.0]
+    assert deposition_long.cost_per_second(tmp_path) == pytest.approx(3.0)  # from t = 2 s (half of 4 s) on
+
+
+def test_the_window_starts_after_the_leveque_transit() -> None:
+    """3.5 L/(gamma delta(L)) for the shipped scene: L = 8.95 mm, gamma = 400 1/s, delta(L) = 5.8 um: 13.5 s."""
+    scene = Scene.from_dict(deposition_long.run_scene("accelerated", True))
+    assert deposition_long.transient(scene) == pytest.approx(13.5, rel=0.02)
+    st = deposition_long.stretch(scene)
+    assert st.x_lo == pytest.approx(1.05e-3 + 0.1 * 8.95e-3) and st.x_hi == pytest.approx(1.05e-3 + 0.9 * 8.95e-3)
+    # Every run is the same scene but for its accelerations
+    ref = Scene.from_dict(deposition_long.run_scene("reference", True))
+    assert ref.run.dt == 1e-4 and ref.injection is not None and ref.injection.supply_layer is None
+    assert ref.fluid.solve_every_step and not scene.fluid.solve_every_step
+    assert ref.colloidal == scene.colloidal and ref.physics.brownian and ref.physics.wall_hydrodynamics == "Brenner"
+
+
+@pytest.mark.solver
+def test_verify_quick_variant(solver: Path, tmp_path: Path) -> None:
+    """`pycolloid verify deposition_long` (quick): the accelerated flux against the continuum, the trade table."""
+    result = deposition_long.run(tmp_path, full=False)
+    for c in result.checks:
+        print(("PASS " if c.passed else "FAIL ") + f"{c.name}: {c.measured} ({c.tolerance}) {c.detail}")
+    assert result.passed, [c.name for c in result.failures() if c.required]
+    names = [c.name for c in result.checks]
+    assert sum("against the continuum solution" in n for n in names) == 2  # both walls held to the theory
+    assert any(n.startswith("frozen flow") for n in names)
+    trade = next(t for t in result.tables if t.title.startswith("The trade"))
+    assert [row[0] for row in trade.rows] == [deposition_long.RUNS[n][0] for n in ("whole_gap", "small_steps",
+                                                                                  "reference")]
+    assert result.data["velocity_change"] < 3e-3
+    for name in ("deposition_long_theta.png", "deposition_long_flux.png"):
+        assert (tmp_path / "figures" / name).stat().st_size > 10_000

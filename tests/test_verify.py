@@ -29,9 +29,9 @@ from pycolloid.verify.particle_collision import conservation
 from pycolloid.verify.wall_collision import collide, contact_check
 
 QUICK_BUDGET = 600.0  # s
-#: The experiments the quick suite runs here: attachment's quick variant (3 minutes) has its own test
-#: (tests/test_attachment.py), which runs it once.
-SUITE = [name for name in EXPERIMENTS if name != "attachment"]
+#: The experiments the quick suite runs here: attachment's quick variant (3 minutes) and deposition_long's
+#: (1 minute) have their own tests (tests/test_attachment.py, tests/test_deposition_long.py), which run them once.
+SUITE = [name for name in EXPERIMENTS if name not in ("attachment", "deposition_long")]
 
 
 # --------------------------------------------------------------------------

@@ -56,6 +56,7 @@ EXPERIMENTS: dict[str, str] = {
     "leveque": "pycolloid.verify.leveque",
     "studies": "pycolloid.verify.studies",
     "attachment": "pycolloid.verify.attachment",
+    "deposition_long": "pycolloid.verify.deposition_long",
 }
 
 
