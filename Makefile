@@ -12,7 +12,7 @@ PYTEST_ARGS ?=
 # The venv's commands first on PATH for every recipe (tests that start `pycolloid` find this one)
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: setup venv solver valgrind lint demo test verify bench clean-build
+.PHONY: setup venv solver valgrind lint demo test verify bench bench-long clean-build
 
 APT_INSTALL = DEBIAN_FRONTEND=noninteractive apt-get install -y -q
 
@@ -69,6 +69,10 @@ verify: solver
 
 bench: solver
 	$(PYCOLLOID) bench
+
+# The wall time of the long deposition scene's 50 minutes (budget: 30 minutes), serial
+bench-long: solver
+	$(PYCOLLOID) bench --deposition-long
 
 clean-build:
 	rm -rf "$${PYCOLLOID_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/pycolloid}/build"

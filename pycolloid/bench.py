@@ -653,3 +653,71 @@ def _dt(case: Path) -> float:
     if match is None:
         raise PycolloidError(f"{case}/system/controlDict: no deltaT")
     return float(match.group(1))
+
+
+# --------------------------------------------------------------------------
+# The long deposition scene: wall time of its 50 minutes
+# --------------------------------------------------------------------------
+
+#: The budget of the long deposition scene: 3000 s simulated in at most 30 minutes on two cores.
+LONG_SCENE = "deposition_long"
+LONG_BUDGET = 1800.0  # s of wall time ...
+LONG_SIMULATED = 3000.0  # ... for this many simulated seconds
+
+
+@dataclass
+class LongRun:
+    """One run of the long deposition scene: what it cost against its budget."""
+
+    n_procs: int
+    end_time: float  #: simulated [s]
+    wall_time: float  #: [s], mesh to reconstruction
+    cpu_time: float  #: the solver's own (rank 0) [s]
+    adsorbed: int
+    load_before: float
+    load_after: float
+
+    @property
+    def budget(self) -> float:
+        """The wall time allowed for this many simulated seconds [s]."""
+        return LONG_BUDGET * self.end_time / LONG_SIMULATED
+
+    def text(self) -> str:
+        return (f"pycolloid bench --deposition-long: cases/{LONG_SCENE}, {self.end_time:g} s simulated on "
+                f"{self.n_procs} core(s)\n"
+                f"  wall time {self.wall_time:.0f} s = {self.wall_time / 60:.1f} min "
+                f"({self.wall_time / self.budget:.3f} of the budget, {self.budget / 60:.1f} min)\n"
+                f"  solver CPU time {self.cpu_time:.0f} s; {self.adsorbed} particles adsorbed\n"
+                f"  load average {self.load_before:.2f} before, {self.load_after:.2f} after "
+                "(other work on the machine lengthens the wall time)")
+
+
+def long_deposition(n_procs: int = 1, end_time: float = LONG_SIMULATED, work_dir: str | os.PathLike[str] | None = None,
+                    say: Say = print) -> LongRun:
+    """Run the shipped long deposition scene to ``end_time`` and time it (wall time: mesh to reconstruction)."""
+    from pycolloid import build as build_module
+    from pycolloid.casegen import write_case
+    from pycolloid.run import run_case
+    from pycolloid.scene import Scene
+    from pycolloid.verify.common import scene_data
+    from pycolloid.verify.deposition_long import cpu_times
+
+    if not end_time > 0:
+        raise PycolloidError(f"end time {end_time}: accepted: simulated seconds > 0")
+    build_module.build(say=lambda msg: None)
+    root = Path(work_dir) if work_dir else Path(tempfile.mkdtemp(prefix="pycolloid-bench-long-"))
+    case = root / LONG_SCENE
+    data = scene_data(LONG_SCENE, {"run.end_time": end_time, "injection.end": end_time,
+                                   "run.write_interval": min(end_time, 150.0)})
+    write_case(Scene.from_dict(data), case)
+    say(f"running {case} to {end_time:g} s on {n_procs} core(s) ...")
+    load_before = os.getloadavg()[0]
+    started = time.perf_counter()
+    result = run_case(case, np=n_procs, progress="lines")
+    wall = time.perf_counter() - started
+    _, cpu = cpu_times(case)
+    run = LongRun(n_procs, end_time, wall, float(cpu[-1]) if len(cpu) else math.nan,
+                  int(result.counts.get("adsorbed", 0)), load_before, os.getloadavg()[0])
+    if work_dir is None:
+        shutil.rmtree(root, ignore_errors=True)
+    return run

@@ -7,8 +7,10 @@ as plain messages with exit code 1, never as a traceback.
 from __future__ import annotations
 
 import functools
+import json
 import sys
 from collections.abc import Callable
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -381,9 +383,14 @@ def _is_study(path: Path) -> bool:
 @click.option("--instructions", is_flag=True,
               help="Instead: instructions per particle-step under callgrind (valgrind), serial, 10^4 particles "
                    "(quick: 10^3, 4x wall faces) -- the cost without the machine's caches.")
+@click.option("--deposition-long", "long_run", is_flag=True,
+              help="Instead: the wall time of cases/deposition_long's 3000 s (budget: 30 min), on the first --np "
+                   "(default 1).")
+@click.option("--end", "end_time", type=click.FloatRange(min=0, min_open=True), default=None,
+              help="With --deposition-long: simulated seconds to run  [default: 3000]")
 @user_errors
 def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | None, out_file: Path | None,
-          work_dir: Path | None, instructions: bool) -> None:
+          work_dir: Path | None, instructions: bool, long_run: bool, end_time: float | None) -> None:
     """Particle-steps per second of colloidalFoam beside OpenFOAM's stock solidParticle tracking.
 
     Microchannel case 1 with 10^3, 10^4, 10^5 seeded particles in a frozen
@@ -398,7 +405,14 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
 
     procs = [int(p) for p in n_procs] or [1, 2]
     say = (lambda msg: click.echo(msg, err=True)) if as_json else click.echo
-    if instructions:
+    if end_time is not None and not long_run:
+        raise click.UsageError("--end is an option of --deposition-long")
+    if long_run:
+        from pycolloid.bench import LONG_SIMULATED, long_deposition
+
+        run = long_deposition(int(n_procs[0]) if n_procs else 1, end_time or LONG_SIMULATED, work_dir, say)
+        text, table = json.dumps(asdict(run) | {"budget": run.budget}), run.text()
+    elif instructions:
         text, table = instruction_report(quick=quick, work_dir=work_dir, say=say)
     else:
         report = run_bench(procs, quick=quick, repeats=repeats, work_dir=work_dir, keep=work_dir is not None, say=say)

@@ -15,8 +15,9 @@ import pytest
 
 from pycolloid import foamfile
 from pycolloid.casegen import write_case
-from pycolloid.errors import SceneError
+from pycolloid.errors import PycolloidError, SceneError
 from pycolloid.foamenv import run_tool
+from pycolloid.results import load_case
 from pycolloid.scene import Scene
 from pycolloid.supply import leak_share, poiseuille_flux_below, supply_layer
 from pycolloid.verify import deposition_long
@@ -249,3 +250,16 @@ def test_verify_quick_variant(solver: Path, tmp_path: Path) -> None:
     assert result.data["velocity_change"] < 3e-3
     for name in ("deposition_long_theta.png", "deposition_long_flux.png"):
         assert (tmp_path / "figures" / name).stat().st_size > 10_000
+
+
+@pytest.mark.solver
+def test_bench_deposition_long_times_the_shipped_scene(solver: Path, tmp_path: Path) -> None:
+    """`pycolloid bench --deposition-long --end 2`: the shipped scene run to 2 s, its budget scaled (30 min / 3000 s)."""
+    from pycolloid.bench import long_deposition
+
+    got = long_deposition(end_time=2.0, work_dir=tmp_path, say=lambda m: None)
+    assert got.end_time == 2.0 and got.budget == pytest.approx(1.2)
+    assert 0 < got.cpu_time <= got.wall_time
+    assert load_case(tmp_path / "deposition_long").times[-1] > 2.0 - 0.02  # ran to its end (within a step) and wrote it
+    with pytest.raises(PycolloidError, match="accepted: simulated seconds > 0"):
+        long_deposition(end_time=-1.0, work_dir=tmp_path / "x")
