@@ -205,3 +205,18 @@ def test_many_particles_in_a_cell_each_removes_only_its_own_disturbance(solver: 
     e4 = -four[-1].U[:, 2] / stokes(d) - 1
     print(f"single uncorrected {e1:+.4f}; four corrected {e4}, expected {3 * e1:+.4f}")
     assert np.allclose(e4, 3 * e1, rtol=0.05)
+
+
+def test_a_frozen_flow_is_not_corrected(solver: Path, tmp_path: Path) -> None:
+    """A frozen flow never takes up the particle's impulse, so there is no disturbance to remove: the
+    two-way particle with the correction settles exactly as without it, at Stokes' speed (applied to a
+    frozen flow, the correction would remove a wake the flow never had, and slow the particle)."""
+    d, dx = 10e-6, L / 10
+    x = [L / 2 + 0.5 * dx] * 3
+    speeds = {}
+    for method in ("discreteGreen", "none"):
+        scene = settling_box(d, x, method)
+        scene["fluid"]["frozen"] = True
+        speeds[method] = -float(run(scene, tmp_path / method)[-1].U[0][2])
+    assert speeds["discreteGreen"] == speeds["none"]
+    assert speeds["none"] == pytest.approx(stokes(d), rel=1e-3)

@@ -116,6 +116,7 @@ Foam::colloidCloud::colloidCloud
         nu,
         rho
     ),
+    flowHoldsSource_(true),
     accounting_(mesh, cloudName),
     deposition_(mesh, cloudName),
     stepCollisions_(0),
@@ -509,6 +510,7 @@ if (coupling_.twoWay())
     {
         UInterp_.reset(new interpolationCellPoint<vector>(U));
     }
+    flowHoldsSource_ = flowChanged;
     colloidParticle::trackingData td(*this, *UInterp_, g);
     if (movedNotes_)
     {

@@ -146,6 +146,11 @@ class colloidCloud
         //  velocity under two-way coupling
         selfInducedVelocity selfInduced_;
 
+        //- The flow of this step was solved with the particles' momentum
+        //  source of the previous one, so it holds their own disturbance
+        //  (false once a steady flow is frozen: nothing to correct)
+        bool flowHoldsSource_;
+
         //- Particle accounting over the case's history
         particleAccounting accounting_;
 
@@ -251,6 +256,15 @@ public:
             const selfInducedVelocity& selfInduced() const
             {
                 return selfInduced_;
+            }
+
+            //- The particles' own disturbance is corrected in this step:
+            //  two-way coupling with a correction, and a flow solved with
+            //  their source (physics.md, Two-way coupling: self-induced
+            //  velocity)
+            bool correctsSelfInduced() const
+            {
+                return selfInduced_.active() && flowHoldsSource_;
             }
             const particleAccounting& accounting() const { return accounting_; }
             const depositionTable& deposition() const { return deposition_; }
@@ -360,7 +374,9 @@ public:
             //- One time step of the cloud in the fluid velocity U: inject,
             //  track, collide, count deposition, check the accounting.
             //  flowChanged false: U is the field of the previous call,
-            //  unchanged (a frozen flow), and its interpolation is reused.
+            //  unchanged (a frozen flow), and its interpolation is reused;
+            //  it then holds none of the particles' recent impulses, so
+            //  their self-induced velocity is not corrected either.
             void move
             (
                 const volVectorField& U,

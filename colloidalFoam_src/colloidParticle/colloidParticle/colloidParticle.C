@@ -108,11 +108,11 @@ Foam::vector Foam::colloidParticle::fluidVelocity
 ) const
 {
     const vector Uc = UInterp.interpolate(coordinates(), currentTetIndices());
-    const selfInducedVelocity& self = cloud.selfInduced();
-    if (!self.active())
+    if (!cloud.correctsSelfInduced())
     {
         return Uc;
     }
+    const selfInducedVelocity& self = cloud.selfInduced();
     // The interpolation weighs the cell value by the barycentric
     // coordinate of the cell centre, coordinates()[0]
     vector Us = self.velocity(selfModes_, sourceCell, coordinates()[0]);
@@ -460,10 +460,18 @@ bool Foam::colloidParticle::move
     {
         subStep_ = 0;
 
-        // The fluid has seen the impulse of the last step (selfInducedVelocity)
+        // The fluid has seen the impulse of the last step (selfInducedVelocity),
+        // unless it was not solved: a frozen flow carries none of it
         if (cloud.selfInduced().active())
         {
-            cloud.selfInduced().advance(selfModes_, selfImpulse_, trackTime);
+            if (cloud.correctsSelfInduced())
+            {
+                cloud.selfInduced().advance(selfModes_, selfImpulse_, trackTime);
+            }
+            else
+            {
+                selfModes_ = Zero;
+            }
             selfImpulse_ = Zero;
         }
         if (kickEnd_ != 0)
