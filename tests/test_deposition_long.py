@@ -245,8 +245,9 @@ def test_verify_quick_variant(solver: Path, tmp_path: Path) -> None:
     assert sum("against the continuum solution" in n for n in names) == 2  # both walls held to the theory
     assert any(n.startswith("frozen flow") for n in names)
     trade = next(t for t in result.tables if t.title.startswith("The trade"))
-    assert [row[0] for row in trade.rows] == [deposition_long.RUNS[n][0] for n in ("whole_gap", "small_steps",
-                                                                                  "reference")]
+    assert [row[0].split(" (")[0] for row in trade.rows] == ["steady flow frozen", "supply layer", "large steps",
+                                                             "supply layer at large steps", "all three"]
+    assert set(result.data["costs"]) == set(deposition_long.RUNS)  # every run's cost is measured
     assert result.data["velocity_change"] < 3e-3
     for name in ("deposition_long_theta.png", "deposition_long_flux.png"):
         assert (tmp_path / "figures" / name).stat().st_size > 10_000

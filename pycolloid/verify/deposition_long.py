@@ -29,15 +29,26 @@ each run the same scene otherwise (:data:`RUNS`):
   (without the force-length bound and the bridge);
 - ``whole_gap``: the frozen flow and the large steps, injection over the
   whole gap;
-- ``accelerated``: all three, the scene as shipped.
+- ``accelerated``: all three, the scene as shipped;
+- ``fluid_only``: the reference without particles, the cost of its fluid solve.
+
+The supply-layer run is one-way: with the whole gap's 60,000 particles/s the
+two-way source keeps the flow from the steadiness criterion, and a frozen
+flow takes up no source, so its two-way particles move as one-way ones.
 
 Each acceleration's speed-up is a ratio of solver CPU time per simulated
-second between two of them, measured in steady state (the second half of
-each run); its effect on the flux is the difference of the two runs' fluxes
-with its combined standard error.  The frozen flow's own effect is the
-largest change of the velocity field between the frozen flow and the
-reference's flow, solved at every step to its end: the Lévêque flux goes as
-the wall shear rate to the 1/3, so the flux moves by at most a third of it.
+second, over the second half of each run; the frozen reference's cost is the
+reference's less its fluid alone.  Its effect is measured by the particles
+adsorbed on each whole wall by the shorter run's end (the deposition table):
+the same physics gives the same expected count at every time, transient
+included, so the two counts must agree within their combined Poisson
+errors.  The frozen flow's own effect is the largest change of the velocity
+field between the frozen flow and the reference's, solved at every step: the
+Lévêque flux goes as the wall shear rate to the 1/3, so the flux moves by at
+most a third of it.  The supply layer's is the continuum solution's share of
+the deposition from beyond the layer.  The reference and the supply-layer
+run cannot reach the accelerated run's statistical error here (their costs
+are in :data:`WINDOWS`); they are compared where they reach.
 """
 
 from __future__ import annotations
@@ -87,13 +98,20 @@ THESIS_DT = 1e-4  # s
 
 #: The runs: name -> (label, dotted scene overrides that switch accelerations off)
 _NO_LAYER: dict[str, Any] = {"injection.supply_layer": None}
+#: With the whole gap's 60,000 particles/s the two-way source moves the flow by more than the steadiness
+#: criterion (1e-7 max|U| per step), so it would be solved at steady_dt throughout. A frozen flow takes up no
+#: source, and its two-way particles move as one-way ones: the supply-layer run is one-way, frozen once steady.
+_ONE_WAY: dict[str, Any] = {"physics.coupling": "oneWay"}
 _SMALL_STEPS: dict[str, Any] = {"run.dt": THESIS_DT, "physics.sub_step_scale": None, "physics.brownian_bridge": None}
 _SOLVED: dict[str, Any] = {"fluid.steady_dt": None, "fluid.solve_every_step": True}
 RUNS: dict[str, tuple[str, dict[str, Any]]] = {
     "accelerated": ("all three accelerations (as shipped)", {}),
-    "whole_gap": ("supply layer off", _NO_LAYER),
+    "whole_gap": ("supply layer off", {**_NO_LAYER, **_ONE_WAY}),
     "small_steps": ("large steps off", _SMALL_STEPS),
     "reference": ("none (dt = 1e-4 s, whole gap, fluid solved every step)", {**_NO_LAYER, **_SMALL_STEPS, **_SOLVED}),
+    # The reference's fluid alone: what solving the flow at every step costs (no particles)
+    "fluid_only": ("the reference's fluid solve alone (no particles)",
+                   {**_SMALL_STEPS, **_SOLVED, "injection": None}),
 }
 
 
@@ -105,22 +123,25 @@ class Window:
     write: float
 
 
-#: Per variant and run: the end time and write interval.  The reference costs about 8 CPU minutes per
-#: simulated second (measured) and the scene deposits about 40 particles/s, so its own Poisson error
-#: would reach 1 % only after some 500 s, weeks of CPU: it runs 5 s, for its cost and its flow field.
+#: Per variant and run: the end time and write interval.  The reference costs about 7 CPU minutes per
+#: simulated second (measured) and the scene deposits about 30 particles/s per wall, so its own Poisson
+#: error would reach 1 % only after some 300 s, days of CPU: it runs 5 s, for its cost and its flow field.
+#: Without the supply layer the bulk particles' large steps cost more than the reference's small ones
+#: (each step's wall-contact search spans the 0.6 mm a particle travels): 4 s, for its cost.
 WINDOWS = {
-    True: {"accelerated": Window(3000.0, 150.0), "whole_gap": Window(310.0, 10.0),
-           "small_steps": Window(100.0, 2.0), "reference": Window(5.0, 1.0)},
-    False: {"accelerated": Window(40.0, 10.0), "whole_gap": Window(8.0, 4.0),
-            "small_steps": Window(0.4, 0.2), "reference": Window(0.04, 0.02)},
+    True: {"accelerated": Window(3000.0, 150.0), "whole_gap": Window(4.0, 1.0),
+           "small_steps": Window(100.0, 2.0), "reference": Window(5.0, 1.0), "fluid_only": Window(0.05, 0.05)},
+    False: {"accelerated": Window(40.0, 10.0), "whole_gap": Window(0.2, 0.1),
+            "small_steps": Window(0.4, 0.2), "reference": Window(0.04, 0.02), "fluid_only": Window(0.02, 0.02)},
 }
 
 
 def run_scene(name: str, full: bool) -> dict[str, Any]:
     """The TOML structure of one run: the shipped scene with its accelerations switched off, its window."""
     w = WINDOWS[full][name]
-    return scene_data(CASE, {**RUNS[name][1], "run.end_time": w.end, "run.write_interval": w.write,
-                             "injection.end": w.end})
+    over = {"run.end_time": w.end, "run.write_interval": w.write, "injection.end": w.end, **RUNS[name][1]}
+    return scene_data(CASE, over if "injection" not in over else {k: v for k, v in over.items()
+                                                                   if not k.startswith("injection.")})
 
 
 def jobs(out_dir: Path, full: bool) -> list[CaseJob]:
@@ -277,6 +298,9 @@ def measure(m: Measured, case_dir: Path, edges: np.ndarray) -> None:
     m.time_reached = float(t[-1]) if len(t) else math.nan
     m.cpu_time = float(cpu[-1]) if len(cpu) else math.nan
     m.cost = cost_per_second(case_dir)
+    if m.scene.injection is None:
+        m.note = "no particles: the fluid solve's cost alone"
+        return
     res = load_case(case_dir)
     after = res.times[res.times >= transient(m.scene) * (1 - 1e-9)]
     if len(after) < 2:
@@ -352,10 +376,11 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         acc = got["accelerated"]
         result.data["accelerated"] = {"wall_time": acc.wall_time, "cpu_time": acc.cpu_time,
                                       "time_reached": acc.time_reached, "captures": acc.captures}
-        result.check("accelerated: wall time of the whole run", acc.wall_time <= 1800.0 * acc.time_reached / 3000.0,
-                     f"{acc.wall_time:.0f} s wall, {acc.cpu_time:.0f} s CPU for {acc.time_reached:.4g} s",
-                     "<= 30 min per 3000 s simulated (one core; a benchmark figure, the machine may be shared)",
-                     required=False)
+        if full:
+            result.check("accelerated: wall time of the whole run", acc.wall_time <= 1800.0,
+                         f"{acc.wall_time:.0f} s wall, {acc.cpu_time:.0f} s CPU for {acc.time_reached:.4g} s",
+                         "<= 30 min for 3000 s (one core; a benchmark figure: the machine may be shared)",
+                         required=False)
         if acc.series is not None:
             result.figures.append(Figure(_plot_theta(acc, th, out_dir / "figures" / "deposition_long_theta.png"),
                                          "Surface coverage θ(t) per wall over the run, beside the steady theory "
@@ -415,57 +440,76 @@ def _supply_layer(result: ExperimentResult, scene: Scene) -> None:
     result.data["supply_share"] = share
 
 
+def _count_effect(result: ExperimentResult, m: Measured, acc: Measured) -> str:
+    """The accelerated run's whole-wall counts against run m's by the shorter run's end, per wall: a check each."""
+    t = min(m.time_reached, acc.time_reached)
+    parts = []
+    for wall in WALLS:
+        n_off, n_on = m.count_at(wall, t), acc.count_at(wall, t)
+        sigma = math.sqrt(n_off + n_on)
+        result.check(f"{m.name} against accelerated: {wall} wall count by t = {t:.4g} s",
+                     abs(n_on - n_off) <= SIGMAS * sigma, f"{n_off} vs {n_on}",
+                     f"within {SIGMAS:g} combined Poisson errors ({SIGMAS * sigma:.3g})", required=n_off + n_on > 0)
+        parts.append(f"{wall} {n_off} → {n_on}" + (f" ({(n_on - n_off) / n_off:+.1%} ± {sigma / n_off:.1%})"
+                                                    if n_off else ""))
+    return f"by {t:.4g} s: " + ", ".join(parts)
+
+
 def _trade(result: ExperimentResult, got: dict[str, Measured], todo: list[CaseJob], full: bool) -> Table | None:
-    """Each acceleration's speed-up (CPU per simulated second) and measured effect on the deposition."""
+    """Each acceleration's speed-up (CPU per simulated second, before → after) and its measured effect."""
     if "accelerated" not in got:
         return None
     acc = got["accelerated"]
-    rows = []
-    for name in ("whole_gap", "small_steps", "reference"):
-        if name not in got:
-            continue
-        m = got[name]
-        t = min(m.time_reached, acc.time_reached)
-        row: list[Any] = [RUNS[name][0], fmt(t, 4), fmt(m.cost, 4), fmt(m.cost / acc.cost, 4)]
-        for wall in WALLS:
-            n_off, n_on = m.count_at(wall, t), acc.count_at(wall, t)
-            sigma = math.sqrt(n_off + n_on)
-            diff = (n_on - n_off) / n_off if n_off else math.nan
-            within = abs(n_on - n_off) <= SIGMAS * sigma
-            row += [f"{n_off} / {n_on}", f"{diff:+.2%} ± {sigma / n_off:.2%}" if n_off else "—"]
-            result.check(f"{name} against accelerated: {wall} wall count by t = {t:.4g} s", within,
-                         f"{n_off} vs {n_on}", f"within {SIGMAS:g} combined Poisson errors ({SIGMAS * sigma:.3g})",
-                         required=n_off + n_on > 0)
-        rows.append(row)
-    solved = next((j for j in todo if j.name == "reference"), None)
-    frozen = next((j for j in todo if j.name == "accelerated"), None)
-    if "reference" in got and solved is not None and frozen is not None:
-        dU = velocity_change(frozen.case_dir, solved.case_dir)
+    cost = {n: m.cost for n, m in got.items()}
+    result.data["costs"] = cost
+    rows: list[list[Any]] = []
+    ref, small, fluid = (got.get(n) for n in ("reference", "small_steps", "fluid_only"))
+    frozen_ref = cost["reference"] - cost["fluid_only"] if ref and fluid else math.nan
+    if ref is not None:
+        case = {j.name: j.case_dir for j in todo}
+        dU = velocity_change(case["accelerated"], case["reference"])
         result.check("frozen flow: the velocity against the flow solved at every step (reference)", dU / 3 < 1e-3,
-                     f"max|ΔU|/max|U| = {dU:.3g}", "Lévêque's flux moves by ∝ γ^(1/3): a third of it < 1e-3")
+                     f"max|ΔU|/max|U| = {dU:.3g}", "Lévêque's flux goes as γ^(1/3): a third of it < 1e-3")
         result.data["velocity_change"] = dU
-    costs = {n: got[n].cost for n in got}
-    result.data["costs"] = costs
-    return Table("The trade: each acceleration switched off, its cost and its effect on the deposition",
-                 ["accelerations off", "compared to t [s]", "CPU s per simulated s", "× accelerated",
-                  "bottom: count off / on", "bottom: on − off", "top: count off / on", "top: on − off"], rows,
-                 "Cost: solver CPU seconds per simulated second over the second half of each run (the accelerated "
-                 f"run: {fmt(acc.cost, 4)}). Counts: particles adsorbed on the whole wall by the shorter run's end, "
-                 "from the deposition table; ± the combined Poisson error. The frozen flow's effect is its velocity "
-                 "change against the reference's flow (a check above).")
+        rows.append(["steady flow frozen (dt = 1e-4 s, whole gap)", f"{fmt(ref.cost, 4)} → {fmt(frozen_ref, 4)}",
+                     fmt(ref.cost / frozen_ref, 3), f"the flow moves by max|ΔU|/max|U| = {dU:.2g}: the flux by "
+                     f"≤ {dU / 3:.2g}"])
+    share = result.data.get("supply_share", {})
+    if small is not None:
+        rows.append(["supply layer (dt = 1e-4 s, frozen flow)", f"{fmt(frozen_ref, 4)} → {fmt(small.cost, 4)}",
+                     fmt(frozen_ref / small.cost, 3), "beyond the layer: " + ", ".join(
+                         f"{w} {v:.2g}" for w, v in share.items()) + " of the deposition (continuum)"])
+        rows.append(["large steps (dt = 1e-4 → 0.02 s, supply layer, frozen flow)",
+                     f"{fmt(small.cost, 4)} → {fmt(acc.cost, 4)}", fmt(small.cost / acc.cost, 3),
+                     _count_effect(result, small, acc)])
+    if "whole_gap" in got:
+        wide = got["whole_gap"]
+        rows.append(["supply layer at large steps (dt = 0.02 s, frozen flow)", f"{fmt(wide.cost, 4)} → "
+                     f"{fmt(acc.cost, 4)}", fmt(wide.cost / acc.cost, 3), _count_effect(result, wide, acc)])
+    if ref is not None:
+        rows.append(["all three", f"{fmt(ref.cost, 4)} → {fmt(acc.cost, 4)}", fmt(ref.cost / acc.cost, 3),
+                     _count_effect(result, ref, acc)])
+    return Table("The trade: each acceleration's speed-up and its measured effect on the deposition",
+                 ["acceleration", "CPU s per simulated s, without → with", "speed-up", "effect on the deposition"],
+                 rows,
+                 "Cost: solver CPU seconds per simulated second over the second half of each run; the frozen "
+                 "reference's is the reference's less its fluid solve alone (a run without particles). Effect: "
+                 "particles adsorbed on each whole wall by the shorter run's end, without → with, from the "
+                 "deposition table, ± the combined Poisson error (a check each, within "
+                 f"{SIGMAS:g} of them).")
 
 
 def _runs_table(result: ExperimentResult, got: dict[str, Measured], th: Theory) -> None:
     rows = []
     for name, m in got.items():
-        st = stretch(m.scene)
         cells: list[Any] = [RUNS[name][0], fmt(m.scene.run.dt, 3), fmt(m.time_reached, 5), fmt(m.cpu_time, 4),
                             fmt(m.wall_time, 4)]
         for wall in WALLS:
             if m.captures is None:
                 cells += ["—", "—"]
             else:
-                cells += [m.captures[wall], f"{m.flux(wall) / th.mean(wall, st):.4f} ± {m.error(wall):.2%}"]
+                ratio = m.flux(wall) / th.mean(wall, stretch(m.scene))
+                cells += [m.captures[wall], f"{ratio:.4f} ± {m.error(wall):.2%}"]
         cells.append(m.note or (f"{m.t0:g}–{m.t1:g} s"))
         rows.append(cells)
     result.tables.append(Table(
