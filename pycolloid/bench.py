@@ -11,7 +11,7 @@ are tracked by
   forces with near-wall sub-stepping, adsorption, hard-sphere collisions,
   two-way coupling source),
 - ``plain``: colloidalFoam with colloidal forces, adsorption, collisions and
-  coupling off (the issue-7 figure: within 10 % of stock),
+  coupling off (the first version's figure: within 10 % of stock),
 - ``stock``: ``stockParticleFoam``, Debian's stock ``solidParticleCloud``
   (drag, gravity, wall rebound) -- the yardstick,
 

@@ -249,10 +249,6 @@ def summary(case_dir: Path, as_json: bool) -> None:
 
 
 # --------------------------------------------------------------------------- #
-# (end of the issue-5 block)
-
-
-# --------------------------------------------------------------------------- #
 # Verification: a thin wrapper over pycolloid.verify
 
 
@@ -279,10 +275,6 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
     click.echo(f"report: {out_dir / 'report.md'}")
     if not all(r.passed for r in results):
         sys.exit(1)
-
-
-# --------------------------------------------------------------------------- #
-# (end of the issue-6 block)
 
 
 # --------------------------------------------------------------------------- #
@@ -363,10 +355,6 @@ def _is_study(path: Path) -> bool:
 
 
 # --------------------------------------------------------------------------- #
-# (end of the issue-7 study block)
-
-
-# --------------------------------------------------------------------------- #
 # Benchmark: a thin wrapper over pycolloid.bench
 
 
@@ -398,7 +386,7 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
     4x4 (16x the wall faces) and on one with 16x the cells across the
     channel (16x the wall faces and the mesh), serial and on 2 ranks;
     colloidalFoam with the scene's physics, with it off ("plain", the
-    issue-7 figure) and stockParticleFoam, interleaved; medians.
+    figure of the first version) and stockParticleFoam, interleaved; medians.
     """
     from pycolloid.bench import bench as run_bench
     from pycolloid.bench import instruction_report
@@ -421,10 +409,6 @@ def bench(as_json: bool, n_procs: tuple[str, ...], quick: bool, repeats: int | N
         out_file.parent.mkdir(parents=True, exist_ok=True)
         out_file.write_text(text + "\n")
     click.echo(text if as_json else table)
-
-
-# --------------------------------------------------------------------------- #
-# (end of the issue-8 block)
 
 
 if __name__ == "__main__":
