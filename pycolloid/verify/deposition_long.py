@@ -126,10 +126,9 @@ class Window:
 #: Per variant and run: the end time and write interval.  The reference costs about 7 CPU minutes per
 #: simulated second (measured) and the scene deposits about 30 particles/s per wall, so its own Poisson
 #: error would reach 1 % only after some 300 s, days of CPU: it runs 5 s, for its cost and its flow field.
-#: Without the supply layer the bulk particles' large steps cost more than the reference's small ones
-#: (each step's wall-contact search spans the 0.6 mm a particle travels): 4 s, for its cost.
+#: Without the supply layer 30 times more particles are tracked: 60 s, a few per cent on the flux.
 WINDOWS = {
-    True: {"accelerated": Window(3000.0, 150.0), "whole_gap": Window(4.0, 1.0),
+    True: {"accelerated": Window(3000.0, 150.0), "whole_gap": Window(60.0, 5.0),
            "small_steps": Window(100.0, 2.0), "reference": Window(5.0, 1.0), "fluid_only": Window(0.05, 0.05)},
     False: {"accelerated": Window(40.0, 10.0), "whole_gap": Window(0.2, 0.1),
             "small_steps": Window(0.4, 0.2), "reference": Window(0.04, 0.02), "fluid_only": Window(0.02, 0.02)},

@@ -496,6 +496,31 @@ Foam::labelList Foam::wallDistance::treeCandidates
 }
 
 
+Foam::labelList Foam::wallDistance::sweptCandidates
+(
+    const point& p,
+    const scalar a,
+    const vector& displacement
+) const
+{
+    // A sphere of radius a moving from p by the displacement stays inside
+    // the box of the segment grown by a: only faces meeting that box can be
+    // touched. For a long step (a bulk particle's large dt) the box is far
+    // smaller than the sphere of radius |displacement| around p.
+    const point q = p + displacement;
+    const scalar grow =
+        a*(1 + 1e-9) + 1e-9*(mag(p) + mag(displacement)) + ROOTVSMALL;
+    return tree_->findBox
+    (
+        treeBoundBox
+        (
+            min(p, q) - vector::uniform(grow),
+            max(p, q) + vector::uniform(grow)
+        )
+    );
+}
+
+
 void Foam::wallDistance::setDirection(nearestWall& result, const point& p)
 {
     if (result.found && result.distance > VSMALL)
@@ -832,7 +857,8 @@ bool Foam::wallDistance::contact
     ++nTreeQueries_;
     return contactIn
     (
-        treeCandidates(p, reach), p, a, displacement, reach, lambda, nw
+        sweptCandidates(p, a, displacement), p, a, displacement, reach,
+        lambda, nw
     );
 }
 
@@ -919,6 +945,7 @@ bool Foam::wallDistance::contact
     const point p(prt.position());
     return contactIn
     (
-        treeCandidates(p, reach), p, a, displacement, reach, lambda, nw
+        sweptCandidates(p, a, displacement), p, a, displacement, reach,
+        lambda, nw
     );
 }

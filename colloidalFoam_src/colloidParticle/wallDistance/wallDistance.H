@@ -240,6 +240,15 @@ private:
         //- The faces whose bounding boxes meet the box around p (octree)
         labelList treeCandidates(const point& p, const scalar reach) const;
 
+        //- The faces that a sphere of radius a moving from p by the
+        //  displacement can touch: those meeting the segment's box grown by a
+        labelList sweptCandidates
+        (
+            const point& p,
+            const scalar a,
+            const vector& displacement
+        ) const;
+
         //- The nearest wall of a flat wall's list, decided by the face
         //  holding the foot of p alone (the first whose bounding box holds
         //  it): true (and result set) when the foot lies inside that face
