@@ -562,6 +562,7 @@ def _plot_flux(acc: Measured, th: Theory, edges: np.ndarray, path: Path) -> str:
         ax.plot(th.x * 1e3, th.continuum[wall], "-", lw=1.2, label="continuum with interactions")
         ax.plot(th.x * 1e3, th.leveque, ":", lw=1.2, label="Lévêque")
         ax.set_xlim(edges[0] * 1e3 * 0.9, edges[-1] * 1e3 * 1.02)
+        ax.set_ylim(0, 1.5 * float(np.max(flux)) if np.max(flux) > 0 else None)  # the theory is singular at the inlet
         ax.set_title(f"{wall} wall", fontsize=9)
         ax.set_xlabel("x [mm]")
         ax.grid(alpha=0.3)
