@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pycolloid import foamfile, physics
+from pycolloid import foamfile, models, physics
 from pycolloid.errors import PycolloidError, SolverError
 from pycolloid.foamenv import run_tool
 
@@ -90,7 +90,7 @@ def colloidal_dict(
     valence: float = physics.VALENCE_DEFAULT,
     T: float = physics.T_DEFAULT,
     eps_r: float = physics.EPS_R_DEFAULT,
-    cutoff: float = 10.0,
+    cutoff: float = models.default("colloidal", "cutoff"),
     force_limit: float | None = None,
     hydrophobic: str = "none",
     hydrophobic_constants: Mapping[str, float] | None = None,
@@ -108,25 +108,18 @@ def colloidal_dict(
         table_p, table_w = physics.zeta_potentials(concentration)
         zeta_p = table_p if zeta_p is None else zeta_p
         zeta_w = table_w if zeta_w is None else zeta_w
-    block: dict[str, Any] = {
-        "vanDerWaals": foamfile.Word(vdw),
-        "doubleLayer": foamfile.Word(edl),
-        "hamaker": float(hamaker),
-        "wavelength": float(wavelength),
-        "concentration": float(concentration),
-        "valence": float(valence),
-        "T": float(T),
-        "epsilonR": float(eps_r),
-        "zetaParticle": float(zeta_p),
-        "zetaWall": float(zeta_w),
-        "cutoff": float(cutoff),
+    values = {
+        "hamaker": float(hamaker), "wavelength": float(wavelength), "concentration": float(concentration),
+        "valence": float(valence), "T": float(T), "eps_r": float(eps_r), "zeta_particle": float(zeta_p),
+        "zeta_wall": float(zeta_w), "cutoff": float(cutoff),
+        "force_limit": None if force_limit is None else float(force_limit),
+        **{f"hydrophobic_{k}": float(v) for k, v in (hydrophobic_constants or {}).items()},
     }
-    if force_limit is not None:
-        block["forceLimit"] = float(force_limit)
-    if hydrophobic != "none":
-        block["hydrophobic"] = foamfile.Word(hydrophobic)
-        for key, value in (hydrophobic_constants or {}).items():
-            block[key] = float(value)
+    chosen = {"van_der_waals": vdw, "double_layer": edl, "hydrophobic": hydrophobic}
+    block = models.colloidal_block(chosen, values)
+    for family in models.COLLOIDAL.families:
+        if family.keyword in block:
+            block[family.keyword] = foamfile.Word(block[family.keyword])
     return block
 
 

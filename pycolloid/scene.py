@@ -27,7 +27,10 @@ from typing import Any, Literal
 import numpy as np
 from scipy.spatial import cKDTree
 
+from pycolloid import models
 from pycolloid.errors import SceneError
+from pycolloid.models import Bound as _Bound
+from pycolloid.physics.constants import CONCENTRATION_DEFAULT, HAMAKER_DEFAULT, ZETA_TABLE
 from pycolloid.supply import layer_factor, supply_layer
 
 __all__ = [
@@ -57,17 +60,16 @@ __all__ = [
 ]
 
 # Model words exactly as colloidalFoam reads them (docs/particleProperties.md).
-VAN_DER_WAALS_MODELS = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")  # physics.md, Van der Waals
-DOUBLE_LAYER_MODELS = ("none", "constantCharge", "constantPotential", "LSA")  # physics.md, Electric double layer
+VAN_DER_WAALS_MODELS = models.VAN_DER_WAALS.names  # physics.md, Van der Waals
+DOUBLE_LAYER_MODELS = models.DOUBLE_LAYER.names  # physics.md, Electric double layer
 COLLISION_MODELS = ("none", "hardSphere")  # physics.md, Particle collisions
 COUPLING_MODELS = ("oneWay", "twoWay")  # physics.md, Two-way coupling
 #: Correction of a two-way coupled particle's own disturbance of the fluid velocity (coupling selfInducedVelocity)
 SELF_INDUCED_VELOCITY_METHODS = ("discreteGreen", "none")
-WALL_HYDRODYNAMICS_MODELS = ("none", "Brenner")
-HYDROPHOBIC_MODELS = ("none", "exponential", "powerLaw", "doubleExponential")  # physics.md, Hydrophobic force
+WALL_HYDRODYNAMICS_MODELS = models.WALL_HYDRODYNAMICS.names
+HYDROPHOBIC_MODELS = models.HYDROPHOBIC.names  # physics.md, Hydrophobic force
 #: Constants each hydrophobic model needs, as [colloidal] keys hydrophobic_<name> (physics.hydrophobic_force).
-HYDROPHOBIC_CONSTANTS = {"none": (), "exponential": ("C0", "D0"), "powerLaw": ("K",),
-                         "doubleExponential": ("C1", "D1", "C2", "D2")}
+HYDROPHOBIC_CONSTANTS = {m.name: tuple(k.foam for k in m.keys) for m in models.HYDROPHOBIC.models}
 INJECTION_MODELS = ("none", "perStep", "poisson")  # physics.md, Injection
 PATCH_ROLES = ("wall", "inlet", "outlet", "cyclic")
 WRITE_CONTROLS = ("timeStep", "runTime")
@@ -221,17 +223,17 @@ class Physics:
     coupling: str
     adsorption: bool
     H0: float  # adsorbed once h/a <= H0 (physics.md, Adsorption and surface coverage)
-    sub_stepping: bool = True  # near-wall sub-steps + implicit colloidal force
-    brownian: bool = False  # Brownian motion (physics.md, Brownian motion), seeded from the scene's seed
-    wall_hydrodynamics: str = "none"  # hindered drag and diffusion near walls
-    wall_hydrodynamics_cutoff: float = 100.0  # corrections for h/a below this
-    hydrophobic: str = "none"  # hydrophobic force model (physics.md, Hydrophobic force)
-    particle_particle: bool = False  # colloidal forces between particles too (physics.md, Sphere-sphere forces)
+    sub_stepping: bool = models.default("physics", "sub_stepping")  # near-wall sub-steps + implicit colloidal force
+    brownian: bool = models.default("physics", "brownian")  # Brownian motion (physics.md, Brownian motion), seeded from the scene's seed
+    wall_hydrodynamics: str = models.WALL_HYDRODYNAMICS.default  # hindered drag and diffusion near walls
+    wall_hydrodynamics_cutoff: float = models.default("physics", "wall_hydrodynamics_cutoff")  # corrections for h/a below this
+    hydrophobic: str = models.HYDROPHOBIC.default  # hydrophobic force model (physics.md, Hydrophobic force)
+    particle_particle: bool = models.default("physics", "particle_particle")  # colloidal forces between particles too (physics.md, Sphere-sphere forces)
     self_induced_velocity: str = "discreteGreen"  # two-way coupling: the particle's own disturbance removed
-    brownian_bridge: bool = False  # Brownian-bridge capture test per near-wall sub-step (brownian bridge)
+    brownian_bridge: bool = models.default("physics", "brownian_bridge")  # Brownian-bridge capture test per near-wall sub-step (brownian bridge)
     #: The sub-steps' displacement length: "decay" (the models' decay length) or "force" (the larger of it and
     #: the force's own |F/(dF/dh)|) (colloidal subStepScale)
-    sub_step_scale: str = "decay"
+    sub_step_scale: str = models.default("physics", "sub_step_scale")
 
     @property
     def colloidal_on(self) -> bool:
@@ -413,30 +415,8 @@ def _is_integer(x: Any) -> bool:
     return isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))
 
 
-@dataclass
-class _Bound:
-    """A numeric range check, e.g. _Bound(gt=0) means "> 0"."""
-
-    gt: float | None = None
-    ge: float | None = None
-    lt: float | None = None
-    le: float | None = None
-
-    def ok(self, x: float) -> bool:
-        return not (
-            (self.gt is not None and not x > self.gt)
-            or (self.ge is not None and not x >= self.ge)
-            or (self.lt is not None and not x < self.lt)
-            or (self.le is not None and not x <= self.le)
-        )
-
-    def text(self) -> str:
-        parts = [f"{op} {_g(v)}" for op, v in
-                 ((">", self.gt), (">=", self.ge), ("<", self.lt), ("<=", self.le)) if v is not None]
-        return " and ".join(parts)
-
-
 POSITIVE = _Bound(gt=0)
+_SOLVER = object()  # _Section.registered: the default is the solver's
 NON_NEGATIVE = _Bound(ge=0)
 UNIT = _Bound(ge=0, le=1)
 ANY = _Bound()
@@ -527,6 +507,22 @@ class _Section:
             self.problems.add(self.key(name), value, "not an allowed value" + hint, accepted)
             return None
         return value
+
+    def registered(self, name: str, default: Any = _SOLVER) -> Any:
+        """The key `name` of this table as pycolloid.models holds it: its kind, bound, unit and default.
+
+        default _SOLVER: the solver's (None, left out, for a key written only when given).
+        """
+        key = models.scene_key(self.path, name)
+        if default is _SOLVER:
+            default = None if key.write == "given" else REQUIRED if key.required else key.default
+        if key.kind == "bool":
+            return self.boolean(name, default)
+        if key.kind == "word":
+            return self.choice(name, key.choices, default)
+        if key.kind == "int":
+            return self.integer(name, default, key.bound)
+        return self.number(name, default, key.bound, key.unit)
 
     def vector(self, name: str, default: Any = REQUIRED, bound: _Bound = ANY,
                unit: str = "", length: int = 3, integer: bool = False) -> tuple[Any, ...] | None:
@@ -941,28 +937,28 @@ def _walls(sec: _Section | None) -> Walls | None:
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
                 "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle",
                 "self_induced_velocity", "brownian_bridge", "sub_step_scale")
-SUB_STEP_SCALES = ("decay", "force")
+SUB_STEP_SCALES = models.COLLOIDAL.key("subStepScale").choices
 
 
 def _physics(sec: _Section | None) -> Physics | None:
     if sec is None:
         return None
     values = (
-        sec.choice("van_der_waals", VAN_DER_WAALS_MODELS, "none"),
-        sec.choice("double_layer", DOUBLE_LAYER_MODELS, "none"),
+        sec.choice("van_der_waals", VAN_DER_WAALS_MODELS, models.VAN_DER_WAALS.default),
+        sec.choice("double_layer", DOUBLE_LAYER_MODELS, models.DOUBLE_LAYER.default),
         sec.choice("collision", COLLISION_MODELS, "none"),
         sec.choice("coupling", COUPLING_MODELS, "oneWay"),
-        sec.boolean("adsorption", False),
-        sec.number("H0", 0.002, POSITIVE),
-        sec.boolean("sub_stepping", True),
-        sec.boolean("brownian", False),
-        sec.choice("wall_hydrodynamics", WALL_HYDRODYNAMICS_MODELS, "none"),
-        sec.number("wall_hydrodynamics_cutoff", 100.0, POSITIVE, "h/a"),
-        sec.choice("hydrophobic", HYDROPHOBIC_MODELS, "none"),
-        sec.boolean("particle_particle", False),
+        sec.registered("adsorption"),
+        sec.registered("H0"),
+        sec.registered("sub_stepping"),
+        sec.registered("brownian"),
+        sec.choice("wall_hydrodynamics", WALL_HYDRODYNAMICS_MODELS, models.WALL_HYDRODYNAMICS.default),
+        sec.registered("wall_hydrodynamics_cutoff"),
+        sec.choice("hydrophobic", HYDROPHOBIC_MODELS, models.HYDROPHOBIC.default),
+        sec.registered("particle_particle"),
         sec.choice("self_induced_velocity", SELF_INDUCED_VELOCITY_METHODS, "discreteGreen"),
-        sec.boolean("brownian_bridge", False),
-        sec.choice("sub_step_scale", SUB_STEP_SCALES, "decay"),
+        sec.registered("brownian_bridge"),
+        sec.registered("sub_step_scale"),
     )
     if None in values:
         return None
@@ -983,12 +979,11 @@ def _physics(sec: _Section | None) -> Physics | None:
     return physics
 
 
-COLLOIDAL_KEYS = ("hamaker", "wavelength", "concentration", "valence", "T", "eps_r",
-                  "zeta_particle", "zeta_wall", "cutoff", "force_limit",
-                  *(f"hydrophobic_{k}" for k in ("C0", "D0", "K", "C1", "D1", "C2", "D2")))
+COLLOIDAL_KEYS = tuple(k.scene for k in models.COLLOIDAL.all_keys if k.section == "colloidal" and k.scene)
 # Placeholders for the properties of a model that is off (the values of physics.md, Material properties).
-COLLOIDAL_DEFAULTS = {"hamaker": 0.91e-20, "concentration": 0.01, "zeta_particle": -0.020, "zeta_wall": -0.023}
-ZETA = _Bound(gt=-1.0, lt=1.0)  # volts: |zeta| >= 1 V is surely mV given as V
+COLLOIDAL_DEFAULTS = {"hamaker": HAMAKER_DEFAULT, "concentration": CONCENTRATION_DEFAULT,
+                      "zeta_particle": ZETA_TABLE[CONCENTRATION_DEFAULT][0],
+                      "zeta_wall": ZETA_TABLE[CONCENTRATION_DEFAULT][1]}
 
 
 def _colloidal(sec: _Section | None, physics: Physics | None) -> Colloidal | None:
@@ -1001,30 +996,27 @@ def _colloidal(sec: _Section | None, physics: Physics | None) -> Colloidal | Non
         return REQUIRED if on else COLLOIDAL_DEFAULTS[name]
 
     values: dict[str, Any] = {
-        "hamaker": sec.number("hamaker", needed(vdw, "hamaker"), POSITIVE, "J"),
-        "wavelength": sec.number("wavelength", 1e-7, POSITIVE, "m"),
-        "concentration": sec.number("concentration", needed(edl, "concentration"), POSITIVE, "mol/L"),
-        "valence": sec.integer("valence", 1, _Bound(ge=1)),
-        "T": sec.number("T", 298.15, POSITIVE, "K"),
-        "eps_r": sec.number("eps_r", 78.5, POSITIVE),
-        "zeta_particle": sec.number("zeta_particle", needed(edl, "zeta_particle"), ZETA, "V"),
-        "zeta_wall": sec.number("zeta_wall", needed(edl, "zeta_wall"), ZETA, "V"),
-        "cutoff": sec.number("cutoff", 10.0, POSITIVE, "particle diameters"),
+        "hamaker": sec.registered("hamaker", needed(vdw, "hamaker")),
+        "wavelength": sec.registered("wavelength"),
+        "concentration": sec.registered("concentration", needed(edl, "concentration")),
+        "valence": sec.registered("valence"),
+        "T": sec.registered("T"),
+        "eps_r": sec.registered("eps_r"),
+        "zeta_particle": sec.registered("zeta_particle", needed(edl, "zeta_particle")),
+        "zeta_wall": sec.registered("zeta_wall", needed(edl, "zeta_wall")),
+        "cutoff": sec.registered("cutoff"),
     }
-    force_limit = sec.number("force_limit", None, POSITIVE, "N")
+    force_limit = sec.registered("force_limit")
     hydrophobic = _hydrophobic_constants(sec, physics.hydrophobic)
     if any(v is None for v in values.values()) or hydrophobic is None:
         return None
     return Colloidal(**values, force_limit=force_limit, hydrophobic=hydrophobic)  # type: ignore[arg-type]
 
 
-_HYDROPHOBIC_UNITS = {"C": "N/m", "D": "m", "K": "J"}
-
-
 def _hydrophobic_constants(sec: _Section, model: str) -> dict[str, float] | None:
     """colloidal.hydrophobic_<C0|D0|K|C1|D1|C2|D2>: required for the model in use, decay lengths D > 0."""
     needed = HYDROPHOBIC_CONSTANTS[model]
-    for name in HYDROPHOBIC_CONSTANTS["doubleExponential"] + ("C0", "D0", "K"):
+    for name in HYDROPHOBIC_CONSTANTS["doubleExponential"] + HYDROPHOBIC_CONSTANTS["exponential"] + HYDROPHOBIC_CONSTANTS["powerLaw"]:
         key = f"hydrophobic_{name}"
         if name not in needed and sec.has(key):
             sec.problems.add(sec.key(key), sec.data[key], f'not used by physics.hydrophobic = "{model}"',
@@ -1032,8 +1024,7 @@ def _hydrophobic_constants(sec: _Section, model: str) -> dict[str, float] | None
             return None
     out: dict[str, float] = {}
     for name in needed:
-        value = sec.number(f"hydrophobic_{name}", REQUIRED, POSITIVE if name.startswith("D") else ANY,
-                           _HYDROPHOBIC_UNITS[name[0]])
+        value = sec.registered(f"hydrophobic_{name}")
         if value is None:
             return None
         out[name] = value

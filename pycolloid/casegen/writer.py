@@ -11,6 +11,7 @@ marker file ``.pycolloid-case``) holding no file of the user's.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import shutil
@@ -26,7 +27,7 @@ import jinja2
 import numpy as np
 
 import pycolloid
-from pycolloid import foamfile, physics
+from pycolloid import foamfile, models, physics
 from pycolloid.errors import PycolloidError
 from pycolloid.results import CASE_MARKER, foreign_entries, marker_text, written_by_pycolloid
 from pycolloid.scene import Patch, Scene
@@ -262,10 +263,22 @@ def _context(scene: Scene) -> dict[str, Any]:
         "walls": scene.walls,
         "physics": scene.physics,
         "colloidal": scene.colloidal,
+        "colloidal_entries": _colloidal_entries(scene),
         "injection": scene.injection,
         "seed": scene.seed,
         "cloud": CLOUD_NAME,
     }
+
+
+def _colloidal_entries(scene: Scene) -> list[tuple[str, Any, str]]:
+    """The `colloidal` block as pycolloid.models writes it: (keyword, value, comment)."""
+    physics, colloidal = scene.physics, scene.colloidal
+    values = {f.name: getattr(physics, f.name) for f in dataclasses.fields(physics)}
+    values |= {f.name: getattr(colloidal, f.name) for f in dataclasses.fields(colloidal)}
+    values |= {f"hydrophobic_{k}": v for k, v in colloidal.hydrophobic.items()}
+    chosen = {f.scene: getattr(physics, f.scene) for f in models.COLLOIDAL.families}
+    block = models.colloidal_block(chosen, values)
+    return [(key, value, models.comment(models.COLLOIDAL, key)) for key, value in block.items()]
 
 
 def cell_edges(n: int, length: float, ratio: float) -> np.ndarray:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pycolloid import models
+
 # --- constants (CODATA 2018, physics.md, Conventions and constants) ---------------------------------
 
 K_B: float = 1.380649e-23  #: Boltzmann constant [J/K] (exact)
@@ -9,10 +11,12 @@ E_CHARGE: float = 1.602176634e-19  #: elementary charge [C] (exact)
 N_A: float = 6.02214076e23  #: Avogadro constant [1/mol] (exact)
 EPS0: float = 8.8541878128e-12  #: vacuum permittivity [F/m]
 
-T_DEFAULT: float = 298.15  #: temperature [K]
-EPS_R_DEFAULT: float = 78.5  #: relative permittivity of water
-WAVELENGTH_DEFAULT: float = 100e-9  #: retardation wavelength lambda [m]
-VALENCE_DEFAULT: float = 1.0  #: counter-ion valence z
+# --- the solver's defaults (pycolloid.models) ----------------------------------------------------
+
+T_DEFAULT: float = float(models.default("colloidal", "T"))  #: temperature [K]
+EPS_R_DEFAULT: float = float(models.default("colloidal", "eps_r"))  #: relative permittivity of water
+WAVELENGTH_DEFAULT: float = float(models.default("colloidal", "wavelength"))  #: retardation wavelength [m]
+VALENCE_DEFAULT: float = float(models.default("colloidal", "valence"))  #: counter-ion valence z
 
 # --- physics.md, Material properties property table -----------------------------------------
 

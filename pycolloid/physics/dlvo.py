@@ -15,6 +15,7 @@ from typing import TypedDict, Unpack, overload
 import numpy as np
 from numpy.typing import ArrayLike
 
+from pycolloid import models
 from pycolloid.errors import PycolloidError
 from pycolloid.physics._validation import (
     ArrayInput,
@@ -40,10 +41,11 @@ from pycolloid.physics.constants import (
     ZETA_TABLE,
 )
 
-VDW_MODELS: tuple[str, ...] = ("none", "Gregory", "SchenkelKitchener", "Czarnecki")
-EDL_MODELS: tuple[str, ...] = ("none", "constantCharge", "constantPotential", "LSA")
+# Model names: the solver's run-time selection tables (pycolloid.models).
+VDW_MODELS: tuple[str, ...] = models.VAN_DER_WAALS.names
+EDL_MODELS: tuple[str, ...] = models.DOUBLE_LAYER.names
 #: Czarnecki is a sphere-half-space form: no sphere-sphere counterpart (physics.md, Sphere-sphere forces).
-VDW_SPHERE_SPHERE_MODELS: tuple[str, ...] = ("none", "Gregory", "SchenkelKitchener")
+VDW_SPHERE_SPHERE_MODELS: tuple[str, ...] = tuple(m.name for m in models.VAN_DER_WAALS.models if m.sphere_sphere)
 
 GREGORY_B: float = 5.32  #: Gregory 1981 retardation constant b (4.19-4.21)
 SK_WALL_C: float = 14.0  #: Schenkel-Kitchener constant, sphere-plate (4.25)
@@ -198,6 +200,8 @@ _VDW_SPHERE: dict[str, tuple[VdwKernel, VdwKernel]] = {
         lambda h, a, A, lam: _sk_energy(h, a, A, lam, SK_SPHERE_C),
     ),
 }
+models.check_dispatch("vanDerWaals", _VDW_WALL, VDW_MODELS)
+models.check_dispatch("vanDerWaals (sphere-sphere)", _VDW_SPHERE, VDW_SPHERE_SPHERE_MODELS)
 
 
 def _vdw(
@@ -688,14 +692,11 @@ def edl_energy_sphere_sphere(
 
 # --- hydrophobic force (physics.md, Hydrophobic force, Eqs. 4.39-4.41) ------------------------------------------
 
-HYDROPHOBIC_MODELS: tuple[str, ...] = ("none", "exponential", "powerLaw", "doubleExponential")
+HYDROPHOBIC_MODELS: tuple[str, ...] = models.HYDROPHOBIC.names
 
-#: Constants each model needs (keyword arguments of hydrophobic_force).
+#: Constants each model needs (keyword arguments of hydrophobic_force): the keys the solver's model reads.
 _HYDROPHOBIC_KEYS: dict[str, tuple[str, ...]] = {
-    "none": (),
-    "exponential": ("C0", "D0"),
-    "powerLaw": ("K",),
-    "doubleExponential": ("C1", "D1", "C2", "D2"),
+    m.name: tuple(k.foam for k in m.keys) for m in models.HYDROPHOBIC.models
 }
 
 
