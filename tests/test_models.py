@@ -86,7 +86,7 @@ def tiny_case(root: Path) -> Path:
     data = {
         "geometry": {"kind": "channel", "lengths": [1e-4, 1e-4, 1e-4]},
         "mesh": {"cells": [2, 2, 1]},
-        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0]},
+        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0], "inlet_velocity": 1e-3},
         "particles": {"rho_p": 1050.0},
         "run": {"dt": 1e-3, "end_time": 1e-3, "write_interval": 1},
     }
@@ -100,14 +100,15 @@ def tiny_case(root: Path) -> Path:
 @pytest.fixture(scope="module")
 def reports(solver: Path, tmp_path_factory: pytest.TempPathFactory) -> list[tuple[dict[str, str], dict]]:
     """Per run: the models selected and {(dictionary, keyword): printed default}."""
-    case = tiny_case(tmp_path_factory.mktemp("registry"))
+    case = tiny_case(tmp_path_factory.mktemp("registry") / "case")
     out = []
     for i in range(N_RUNS):
         chosen = selections(i)
         props = case / "constant" / "particleProperties"
         foamfile.write_foam_file(props, minimal_properties(chosen), location="constant")
         log = run_tool(["colloidalFoam"], case, f"colloidalFoam{i}").stdout
-        out.append((chosen, {(d, k): v.strip() for d, k, v in REPORTED.findall(log)}))
+        # the registry's dictionaries (collision, coupling, injection, steadyFlow are not in it yet)
+        out.append((chosen, {(d, k): v.strip() for d, k, v in REPORTED.findall(log) if d in BLOCKS}))
     return out
 
 
@@ -127,7 +128,7 @@ def table_case(root: Path, colloidal: dict[str, Any]) -> Path:
     case = ft.write_table_case(root, colloidal)
     (case / "system" / "forceTableDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary; object forceTableDict; }\n"
-        "diameter 1e-6;\nh (1e-9);\ndiameter2 2e-6;\n"
+        "diameter 1e-6;\nh (1e-9);\n"
     )
     return case
 
@@ -150,8 +151,7 @@ def test_a_required_key_is_refused_when_missing(solver: Path, tmp_path: Path, fa
     del colloidal[key]
     proc = run_tool([ft.UTILITY], table_case(tmp_path / "bad", colloidal), "bad", check=False)
     assert proc.returncode != 0
-    assert re.search(rf"[Kk]eyword '?{key}'? is undefined|{key}", proc.stdout), proc.stdout[-2000:]
-    assert "FOAM FATAL" in proc.stdout
+    assert f"Entry '{key}' not found in dictionary" in proc.stdout, proc.stdout[-2000:]
 
 
 def valid_names(output: str, what: str) -> list[str]:
@@ -216,7 +216,7 @@ def test_the_numpy_models_are_the_registry() -> None:
 def test_scene_defaults_are_the_registry_defaults() -> None:
     s = Scene.from_dict({
         "geometry": {"kind": "channel", "lengths": [1e-4, 1e-4, 1e-4]}, "mesh": {"cells": [2, 2, 1]},
-        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0]}, "particles": {"rho_p": 1050.0},
+        "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0], "inlet_velocity": 1e-3}, "particles": {"rho_p": 1050.0},
         "run": {"dt": 1e-3, "end_time": 1e-3},
     })
     given = {**dataclasses.asdict(s.physics), **dataclasses.asdict(s.colloidal)}
@@ -232,7 +232,7 @@ def test_scene_defaults_are_the_registry_defaults() -> None:
 
 SCENE = {
     "geometry": {"kind": "channel", "lengths": [1e-4, 1e-4, 1e-4]}, "mesh": {"cells": [2, 2, 1]},
-    "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0]}, "particles": {"rho_p": 1050.0},
+    "fluid": {"nu": 9e-7, "rho": 1000.0, "gravity": [0.0, 0.0, 0.0], "inlet_velocity": 1e-3}, "particles": {"rho_p": 1050.0},
     "run": {"dt": 1e-3, "end_time": 1e-3},
     "physics": {"van_der_waals": "Czarnecki", "double_layer": "constantCharge", "hydrophobic": "doubleExponential",
                 "sub_step_scale": "force", "sub_stepping": False},
