@@ -26,6 +26,7 @@ __all__ = [
     "ADSORPTION",
     "BLOCKS",
     "BROWNIAN",
+    "WALL_HYDRODYNAMICS_BLOCK",
     "COLLOIDAL",
     "DOUBLE_LAYER",
     "FAMILIES",
@@ -38,6 +39,7 @@ __all__ = [
     "Key",
     "Model",
     "check_dispatch",
+    "block_entries",
     "colloidal_block",
     "comment",
     "default",
@@ -266,7 +268,7 @@ WALL_HYDRODYNAMICS_BLOCK = Block("wallHydrodynamics", (
 BROWNIAN = Block("brownian", (
     Key("active", "brownian", "", False, "Brownian motion (physics.md, Brownian motion)", kind="bool",
         section="physics"),
-    Key("T", None, "K", COLLOIDAL.key("T").default, "temperature; default the colloidal T"),
+    Key("T", "T", "K", COLLOIDAL.key("T").default, "temperature; default the colloidal T"),
     Key("bridge", "brownian_bridge", "", False, "Brownian-bridge capture test per sub-step", kind="bool",
         section="physics", write="changed"),
 ))
@@ -309,7 +311,12 @@ def _writes(k: Key, value: Any) -> bool:
 
 
 def colloidal_block(models: Mapping[str, str], values: Mapping[str, Any]) -> dict[str, Any]:
-    """The `colloidal` dictionary: {OpenFOAM keyword: value}.
+    """The `colloidal` dictionary: {OpenFOAM keyword: value} (block_entries of COLLOIDAL)."""
+    return block_entries(COLLOIDAL, models, values)
+
+
+def block_entries(which: Block, models: Mapping[str, str], values: Mapping[str, Any]) -> dict[str, Any]:
+    """A particleProperties sub-dictionary as the case writer writes it: {OpenFOAM keyword: value}.
 
     models: each family's [physics] name -> model (e.g. ``van_der_waals``:
     ``Gregory``); values: scene key -> value for the keys of the scene's
@@ -317,7 +324,7 @@ def colloidal_block(models: Mapping[str, str], values: Mapping[str, Any]) -> dic
     [physics] table.  Which keys are written: Family.write_all and Key.write.
     """
     block: dict[str, Any] = {}
-    for family in COLLOIDAL.families:
+    for family in which.families:
         name = models.get(family.scene, family.default)
         if not family.write_all and name == family.default:
             continue
@@ -326,7 +333,7 @@ def colloidal_block(models: Mapping[str, str], values: Mapping[str, Any]) -> dic
         for k in family.keys if family.write_all else family.model(name).keys if known else ():
             if _writes(k, values.get(k.scene or "")):
                 block[k.foam] = values[k.scene or ""]
-    for k in COLLOIDAL.keys:
+    for k in which.keys:
         if _writes(k, values.get(k.scene or "")):
             block[k.foam] = values[k.scene or ""]
     return block

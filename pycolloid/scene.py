@@ -963,10 +963,11 @@ def _physics(sec: _Section | None) -> Physics | None:
     if None in values:
         return None
     physics = Physics(*values)  # type: ignore[arg-type]
-    if physics.particle_particle and physics.van_der_waals == "Czarnecki":
+    if physics.particle_particle and not models.VAN_DER_WAALS.model(physics.van_der_waals).sphere_sphere:
+        pairs = " | ".join(f'"{m.name}"' for m in models.VAN_DER_WAALS.models if m.sphere_sphere)
         sec.problems.add(sec.key("particle_particle"), True,
-                         'not with van_der_waals = "Czarnecki" (a sphere-half-space form with no sphere-sphere one)',
-                         'van_der_waals = "none" | "Gregory" | "SchenkelKitchener", or particle_particle = false')
+                         f'not with van_der_waals = "{physics.van_der_waals}" (a sphere-half-space form with no '
+                         'sphere-sphere one)', f'van_der_waals = {pairs}, or particle_particle = false')
         return None
     if physics.brownian_bridge and not (physics.brownian and physics.adsorption):
         sec.problems.add(sec.key("brownian_bridge"), True, "tests Brownian paths for a crossing of the adsorption gap",

@@ -263,22 +263,22 @@ def _context(scene: Scene) -> dict[str, Any]:
         "walls": scene.walls,
         "physics": scene.physics,
         "colloidal": scene.colloidal,
-        "colloidal_entries": _colloidal_entries(scene),
+        "entries": {block.name: _entries(scene, block) for block in models.BLOCKS},
         "injection": scene.injection,
         "seed": scene.seed,
         "cloud": CLOUD_NAME,
     }
 
 
-def _colloidal_entries(scene: Scene) -> list[tuple[str, Any, str]]:
-    """The `colloidal` block as pycolloid.models writes it: (keyword, value, comment)."""
+def _entries(scene: Scene, block: models.Block) -> list[tuple[str, Any, str]]:
+    """A particleProperties sub-dictionary as pycolloid.models writes it: (keyword, value, comment)."""
     physics, colloidal = scene.physics, scene.colloidal
     values = {f.name: getattr(physics, f.name) for f in dataclasses.fields(physics)}
     values |= {f.name: getattr(colloidal, f.name) for f in dataclasses.fields(colloidal)}
     values |= {f"hydrophobic_{k}": v for k, v in colloidal.hydrophobic.items()}
-    chosen = {f.scene: getattr(physics, f.scene) for f in models.COLLOIDAL.families}
-    block = models.colloidal_block(chosen, values)
-    return [(key, value, models.comment(models.COLLOIDAL, key)) for key, value in block.items()]
+    chosen = {f.scene: getattr(physics, f.scene) for f in block.families}
+    written = models.block_entries(block, chosen, values)
+    return [(key, value, models.comment(block, key)) for key, value in written.items()]
 
 
 def cell_edges(n: int, length: float, ratio: float) -> np.ndarray:

@@ -1060,7 +1060,7 @@ def colloidal_force(
     Properties as in colloidal_energy.
     """
     a = _positive("radius", radius)
-    cut = 20.0 * a if cutoff is None else _positive("cutoff", cutoff, allow_inf=True)
+    cut = 2.0 * a * models.default("colloidal", "cutoff") if cutoff is None else _positive("cutoff", cutoff, allow_inf=True)
     limit = None if force_limit is None else _positive("force_limit", force_limit)
     s = surface_properties(surface, **properties)
     edl_args = s.edl_args()

@@ -68,7 +68,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure as MplFigure
 
-from pycolloid import physics
+from pycolloid import models, physics
 from pycolloid.results import load_case
 from pycolloid.supply import poiseuille_flux_below
 from pycolloid.verify.common import (
@@ -197,7 +197,7 @@ def design(scene: dict[str, Any]) -> Design:
         entry=x_inj - origin[0], length=origin[0] + lengths[0] - x_inj, x_injection=x_inj,
         layer=(float(inj["box_min"][1]), float(inj["box_max"][1])), rate=float(inj["rate"]),
         dt=float(run["dt"]), end_time=float(run["end_time"]), write_interval=float(run["write_interval"]),
-        H0=float(scene["physics"].get("H0", 0.002)),
+        H0=float(scene["physics"].get("H0", models.default("physics", "H0"))),
     )
 
 
