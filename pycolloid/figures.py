@@ -14,11 +14,13 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from pycolloid import physics
+from pycolloid import models, physics
 
-_EDL_STYLE = {"constantCharge": "tab:blue", "constantPotential": "tab:orange", "LSA": "tab:green"}
-_VDW_STYLE = {"Gregory": "-", "SchenkelKitchener": "--", "Czarnecki": ":"}
-_EDL_LABEL = {"constantCharge": "const. charge", "constantPotential": "const. potential", "LSA": "LSA"}
+# Every model of the registry (pycolloid.models) is drawn, in its order
+_EDL_STYLE = dict(zip(models.DOUBLE_LAYER.active, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"),
+                      strict=False))
+_VDW_STYLE = dict(zip(models.VAN_DER_WAALS.active, ("-", "--", ":", "-."), strict=False))
+_EDL_LABEL = {m.name: m.title for m in models.DOUBLE_LAYER.models}
 
 
 def _new_axes(title: str, ylabel: str) -> tuple[Figure, Axes]:

@@ -125,6 +125,11 @@ class Model:
     keys: tuple[Key, ...] = ()
     sphere_sphere: bool = True  #: has a sphere-sphere form (physics.md, Sphere-sphere forces)
     doc: str = ""
+    label: str = ""  #: for figures; the name when empty
+
+    @property
+    def title(self) -> str:
+        return self.label or self.name
 
 
 @dataclass(frozen=True)
@@ -144,6 +149,11 @@ class Family:
     @property
     def names(self) -> tuple[str, ...]:
         return tuple(m.name for m in self.models)
+
+    @property
+    def active(self) -> tuple[str, ...]:
+        """The names of the models other than the default (none)."""
+        return tuple(m.name for m in self.models if m.name != self.default)
 
     def model(self, name: str) -> Model:
         for m in self.models:
@@ -206,8 +216,8 @@ _EDL_KEYS = (
 
 DOUBLE_LAYER = Family("doubleLayer", "double_layer", "colloidal", (
     Model("none"),
-    Model("constantCharge", _EDL_KEYS, doc="constant surface charge"),
-    Model("constantPotential", _EDL_KEYS, doc="constant surface potential"),
+    Model("constantCharge", _EDL_KEYS, doc="constant surface charge", label="const. charge"),
+    Model("constantPotential", _EDL_KEYS, doc="constant surface potential", label="const. potential"),
     Model("LSA", _EDL_KEYS, doc="linear superposition approximation"),
 ), "electric double layer force (physics.md, Electric double layer)", write_all=True)
 

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure as MplFigure
 
-from pycolloid import physics
+from pycolloid import models, physics
 from pycolloid.results import load_case
 from pycolloid.verify.common import (
     CaseJob,
@@ -46,8 +46,8 @@ NAME = "capture"
 TITLE = "Colloidal capture: resting separation against the direct computation"
 SPEC = "physics.md, Verification: colloidal capture; Equilibrium separation"
 
-VDW = ("Gregory", "SchenkelKitchener", "Czarnecki")
-EDL = ("constantCharge", "constantPotential", "LSA")
+VDW = models.VAN_DER_WAALS.active
+EDL = models.DOUBLE_LAYER.active
 CONCENTRATIONS = {0.1: "100mM", 0.01: "10mM", 0.001: "1mM"}
 RTOL = 1e-4  # resting separation against physics.md, Equilibrium separation
 STEADY = 1e-6  # last two writes: |dh| / h*
