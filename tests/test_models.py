@@ -28,7 +28,6 @@ from pycolloid.foamenv import run_tool
 from pycolloid.scene import Scene
 
 ROOT = Path(__file__).resolve().parents[1]
-DOCS = ROOT / "docs" / "particleProperties.md"
 
 #: Values for the required keys (any the solver accepts).
 REQUIRED_VALUES = {"hamaker": 1e-20, "concentration": 0.01, "zetaParticle": -0.02, "zetaWall": -0.023,
@@ -262,10 +261,12 @@ def test_the_case_writer_and_forcetable_write_the_registry_block(tmp_path: Path)
     }
 
 
-def test_the_docs_key_table_is_the_registry() -> None:
-    text = DOCS.read_text()
-    assert models.docs_section(text) == text, (
-        "docs/particleProperties.md's key table differs from pycolloid.models: regenerate it with "
+@pytest.mark.parametrize(("path", "table"), models.DOCS.items())
+def test_the_docs_key_tables_are_the_registry(path: str, table: str) -> None:
+    text = (ROOT / path).read_text()
+    assert models.docs_section(text, table) == text, (
+        f"{path}'s table differs from pycolloid.models: regenerate it with "
         "python -c 'from pycolloid import models; models.write_docs()'"
     )
-    assert models.key_table() in text
+    assert "| colloidal.wavelength | `1e-07` | > 0 | m |" in models.scene_table()
+    assert "| colloidal | `wavelength` | Gregory, SchenkelKitchener, Czarnecki |" in models.key_table()
