@@ -27,6 +27,8 @@ __all__ = [
     "BLOCKS",
     "BROWNIAN",
     "WALL_HYDRODYNAMICS_BLOCK",
+    "COLLISION",
+    "COLLISION_BLOCK",
     "COLLOIDAL",
     "DOUBLE_LAYER",
     "FAMILIES",
@@ -291,8 +293,18 @@ ADSORPTION = Block("adsorption", (
         bound=POSITIVE, section="physics"),
 ))
 
-FAMILIES: tuple[Family, ...] = (VAN_DER_WAALS, DOUBLE_LAYER, HYDROPHOBIC, WALL_HYDRODYNAMICS)
-BLOCKS: tuple[Block, ...] = (COLLOIDAL, WALL_HYDRODYNAMICS_BLOCK, BROWNIAN, ADSORPTION)
+# --- physics.md, Particle collisions --------------------------------------------------------------
+
+COLLISION = Family("model", "collision", "collision", (
+    Model("none"),
+    Model("hardSphere", (Key("pairSearch", None, "", "cells", "collision partners: cells' neighbours or all pairs",
+                             kind="word", choices=("cells", "bruteForce")),)),
+), "particle-particle collisions (physics.md, Particle collisions)", write_all=True)
+
+COLLISION_BLOCK = Block("collision", (), (COLLISION,))
+
+FAMILIES: tuple[Family, ...] = (VAN_DER_WAALS, DOUBLE_LAYER, HYDROPHOBIC, WALL_HYDRODYNAMICS, COLLISION)
+BLOCKS: tuple[Block, ...] = (COLLOIDAL, WALL_HYDRODYNAMICS_BLOCK, BROWNIAN, ADSORPTION, COLLISION_BLOCK)
 
 
 def scene_key(section: str, name: str) -> Key:

@@ -62,7 +62,7 @@ __all__ = [
 # Model words exactly as colloidalFoam reads them (docs/particleProperties.md).
 VAN_DER_WAALS_MODELS = models.VAN_DER_WAALS.names  # physics.md, Van der Waals
 DOUBLE_LAYER_MODELS = models.DOUBLE_LAYER.names  # physics.md, Electric double layer
-COLLISION_MODELS = ("none", "hardSphere")  # physics.md, Particle collisions
+COLLISION_MODELS = models.COLLISION.names  # physics.md, Particle collisions
 COUPLING_MODELS = ("oneWay", "twoWay")  # physics.md, Two-way coupling
 #: Correction of a two-way coupled particle's own disturbance of the fluid velocity (coupling selfInducedVelocity)
 SELF_INDUCED_VELOCITY_METHODS = ("discreteGreen", "none")
@@ -946,7 +946,7 @@ def _physics(sec: _Section | None) -> Physics | None:
     values = (
         sec.choice("van_der_waals", VAN_DER_WAALS_MODELS, models.VAN_DER_WAALS.default),
         sec.choice("double_layer", DOUBLE_LAYER_MODELS, models.DOUBLE_LAYER.default),
-        sec.choice("collision", COLLISION_MODELS, "none"),
+        sec.choice("collision", COLLISION_MODELS, models.COLLISION.default),
         sec.choice("coupling", COUPLING_MODELS, "oneWay"),
         sec.registered("adsorption"),
         sec.registered("H0"),

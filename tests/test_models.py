@@ -171,15 +171,17 @@ def test_the_run_time_selection_table_is_the_registry(solver: Path, tmp_path: Pa
 
 
 @pytest.mark.solver
-def test_the_wall_hydrodynamics_table_is_the_registry(solver: Path, tmp_path: Path) -> None:
+@pytest.mark.parametrize("family", [f for f in models.FAMILIES if f.dictionary != "colloidal"], ids=lambda f: f.scene)
+def test_the_cloud_s_selection_tables_are_the_registry(solver: Path, tmp_path: Path, family: models.Family) -> None:
     case = tiny_case(tmp_path / "c")
     props = case / "constant" / "particleProperties"
     foamfile.write_foam_file(props, {"rhop": 1050.0, "e": 1.0, "mu": 0.0,
-                                     "wallHydrodynamics": {"model": foamfile.Word("noSuchModel")}},
+                                     family.dictionary: {family.keyword: foamfile.Word("noSuchModel")}},
                              location="constant")
     proc = run_tool(["colloidalFoam"], case, "bad", check=False)
     assert proc.returncode != 0
-    assert sorted(valid_names(proc.stdout, "wallHydrodynamics model")) == sorted(models.WALL_HYDRODYNAMICS.names)
+    what = f"{family.dictionary} {family.keyword}"
+    assert sorted(valid_names(proc.stdout, what)) == sorted(family.names)
 
 
 @pytest.mark.solver
