@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import partial
 from typing import TypedDict, Unpack, overload
 
 import numpy as np
@@ -408,19 +409,21 @@ def _log1mexp(t: FloatArray) -> FloatArray:
     return out
 
 
-def _edl_force_bracket(model: str, x: FloatArray, yp: float, yw: float) -> FloatArray:
-    """F / (2 pi a n k_B T / kappa) for the model at x = kappa h (4.33, 4.36, 4.38)."""
+def _lsa_bracket(x: FloatArray, yp: float, yw: float) -> FloatArray:
+    """LSA (4.38): F / (2 pi a n k_B T / kappa) = V / (2 pi a n k_B T / kappa^2) = 64 gamma_p gamma_w e^(-x)."""
+    return 64.0 * math.tanh(yp / 4.0) * math.tanh(yw / 4.0) * np.exp(-x)
+
+
+def _hhf_force_bracket(sign: float, x: FloatArray, yp: float, yw: float) -> FloatArray:
+    """F / (2 pi a n k_B T / kappa) at x = kappa h: constant charge sign +1 (4.36), potential -1 (4.33)."""
     q = np.exp(-x)
-    if model == "LSA":
-        return 64.0 * math.tanh(yp / 4.0) * math.tanh(yw / 4.0) * q
     den = -np.expm1(-2.0 * x)
     coth_m1 = 2.0 * q * q / den  # coth x - 1
     csch = 2.0 * q / den  # 1 / sinh x
-    sign = 1.0 if model == "constantCharge" else -1.0
     return sign * (yp**2 + yw**2) * coth_m1 + 2.0 * yp * yw * csch
 
 
-def _edl_energy_bracket(model: str, x: FloatArray, yp: float, yw: float) -> FloatArray:
+def _hhf_energy_bracket(sign: float, x: FloatArray, yp: float, yw: float) -> FloatArray:
     """V / (2 pi a n k_B T / kappa^2): the Derjaguin integral int_x^inf bracket dx'.
 
     int_x^inf (coth s - 1) ds = -ln(1 - e^(-2x)) and int_x^inf ds/sinh s =
@@ -428,14 +431,21 @@ def _edl_energy_bracket(model: str, x: FloatArray, yp: float, yw: float) -> Floa
     exactly. Constant potential is then the Hogg-Healy-Fuerstenau (1966)
     energy pi eps a [2 psi_p psi_w ln((1+q)/(1-q)) + (psi_p^2 + psi_w^2) ln(1-q^2)];
     constant charge flips the sign of the ln(1 - q^2) term (Wiese-Healy 1970).
-    LSA: V = 128 pi a gamma_p gamma_w (n k_B T/kappa^2) e^(-x).
     """
-    if model == "LSA":
-        return 64.0 * math.tanh(yp / 4.0) * math.tanh(yw / 4.0) * np.exp(-x)
     ln_1mq2 = _log1mexp(2.0 * x)  # ln(1 - q^2)
     ln_ratio = np.log1p(np.exp(-x)) - _log1mexp(x)  # ln((1+q)/(1-q))
-    sign = 1.0 if model == "constantCharge" else -1.0
     return -sign * (yp**2 + yw**2) * ln_1mq2 + 2.0 * yp * yw * ln_ratio
+
+
+EdlBracket = Callable[[FloatArray, float, float], FloatArray]
+#: Model name -> (force, energy) brackets at x = kappa h; none: None (physics.md, Electric double layer).
+_EDL: dict[str, tuple[EdlBracket, EdlBracket] | None] = {
+    "none": None,
+    "constantCharge": (partial(_hhf_force_bracket, 1.0), partial(_hhf_energy_bracket, 1.0)),
+    "constantPotential": (partial(_hhf_force_bracket, -1.0), partial(_hhf_energy_bracket, -1.0)),
+    "LSA": (_lsa_bracket, _lsa_bracket),
+}
+models.check_dispatch("doubleLayer", _EDL, EDL_MODELS)
 
 
 def _edl(
@@ -455,13 +465,13 @@ def _edl(
     kappa = debye_kappa(concentration, valence, T, eps_r)
     yp = reduced_potential(zeta_p, valence, T)
     yw = reduced_potential(zeta_w, valence, T)
-    if model == "none":
+    brackets = _EDL[model]
+    if brackets is None:
         return _out(np.zeros_like(hh))
     nkt = 1000.0 * concentration * N_A * K_B * T
     x = kappa * hh
-    if which == 0:
-        return _out(2.0 * math.pi * a * nkt / kappa * _edl_force_bracket(model, x, yp, yw))
-    return _out(2.0 * math.pi * a * nkt / kappa**2 * _edl_energy_bracket(model, x, yp, yw))
+    scale = kappa if which == 0 else kappa**2  # force / energy
+    return _out(2.0 * math.pi * a * nkt / scale * brackets[which](x, yp, yw))
 
 
 @overload
@@ -700,6 +710,37 @@ _HYDROPHOBIC_KEYS: dict[str, tuple[str, ...]] = {
 }
 
 
+#: The constants that are decay lengths (> 0); the others need only be finite.
+_POSITIVE_CONSTANTS = {k.foam for k in models.HYDROPHOBIC.keys if k.bound == models.POSITIVE}
+
+
+def _exponential(which: int, h: FloatArray, a: float, c: dict[str, float]) -> FloatArray:
+    decay = np.exp(-h / c["D0"])
+    return a * c["C0"] * (decay if which == 0 else c["D0"] * decay)
+
+
+def _power_law(which: int, h: FloatArray, a: float, c: dict[str, float]) -> FloatArray:
+    return -a * c["K"] / (6.0 * h**2) if which == 0 else -a * c["K"] / (6.0 * h)
+
+
+def _double_exponential(which: int, h: FloatArray, a: float, c: dict[str, float]) -> FloatArray:
+    e1, e2 = np.exp(-h / c["D1"]), np.exp(-h / c["D2"])
+    if which == 0:
+        return a * (c["C1"] * e1 + c["C2"] * e2)
+    return a * (c["C1"] * c["D1"] * e1 + c["C2"] * c["D2"] * e2)
+
+
+HydrophobicKernel = Callable[[int, FloatArray, float, dict[str, float]], FloatArray]
+#: Model name -> force (which 0) / energy (which 1) kernel (physics.md, Hydrophobic force).
+_HYDROPHOBIC: dict[str, HydrophobicKernel] = {
+    "none": lambda which, h, a, c: np.zeros_like(h),
+    "exponential": _exponential,
+    "powerLaw": _power_law,
+    "doubleExponential": _double_exponential,
+}
+models.check_dispatch("hydrophobic", _HYDROPHOBIC, HYDROPHOBIC_MODELS)
+
+
 def _hydrophobic(
     which: int, model: str, h: ArrayLike, a: float, constants: dict[str, float | None]
 ) -> Floats:
@@ -713,21 +754,8 @@ def _hydrophobic(
         )
     c = {k: float(constants[k]) for k in need}  # type: ignore[arg-type]
     for k in need:
-        (_positive if k.startswith("D") else _finite)(k, c[k])
-    if model == "none":
-        out = np.zeros_like(hh)
-    elif model == "exponential":
-        decay = np.exp(-hh / c["D0"])
-        out = a * c["C0"] * (decay if which == 0 else c["D0"] * decay)
-    elif model == "powerLaw":
-        out = -a * c["K"] / (6.0 * hh**2) if which == 0 else -a * c["K"] / (6.0 * hh)
-    else:
-        e1, e2 = np.exp(-hh / c["D1"]), np.exp(-hh / c["D2"])
-        if which == 0:
-            out = a * (c["C1"] * e1 + c["C2"] * e2)
-        else:
-            out = a * (c["C1"] * c["D1"] * e1 + c["C2"] * c["D2"] * e2)
-    return _out(np.asarray(out, dtype=float))
+        (_positive if k in _POSITIVE_CONSTANTS else _finite)(k, c[k])
+    return _out(np.asarray(_HYDROPHOBIC[model](which, hh, a, c), dtype=float))
 
 
 @overload
