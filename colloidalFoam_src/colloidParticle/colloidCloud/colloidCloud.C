@@ -1,4 +1,5 @@
 #include "colloidCloud.H"
+#include "selectModel.H"
 #include <algorithm>
 #include "fvMesh.H"
 #include "PstreamCombineReduceOps.H"
@@ -92,20 +93,33 @@ Foam::colloidCloud::colloidCloud
     ),
     hydrodynamics_
     (
-        wallHydrodynamicsModel::New
+        selectModel<wallHydrodynamicsModel>
         (
-            optionalDict(particleProperties_, "wallHydrodynamics")
+            optionalDict(particleProperties_, "wallHydrodynamics"),
+            "model",
+            "wallHydrodynamics model"
         )
     ),
     collision_
     (
-        collisionModel::New(optionalDict(particleProperties_, "collision"), mesh)
+        selectModel<collisionModel>
+        (
+            optionalDict(particleProperties_, "collision"),
+            "model",
+            "collision model",
+            mesh
+        )
     ),
     forceNeighbours_(mesh),
     movedNotes_(collision_->movedNotes()),
     injection_
     (
-        injectionModel::New(optionalDict(particleProperties_, "injection"))
+        selectModel<injectionModel>
+        (
+            optionalDict(particleProperties_, "injection"),
+            "model",
+            "injection model"
+        )
     ),
     coupling_(mesh, optionalDict(particleProperties_, "coupling"), rho),
     selfInduced_

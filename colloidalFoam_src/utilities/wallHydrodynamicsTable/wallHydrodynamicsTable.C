@@ -24,6 +24,7 @@ Usage
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "wallHydrodynamicsModel.H"
+#include "selectModel.H"
 
 using namespace Foam;
 
@@ -54,9 +55,11 @@ int main(int argc, char *argv[])
     );
     const autoPtr<wallHydrodynamicsModel> model
     (
-        wallHydrodynamicsModel::New
+        selectModel<wallHydrodynamicsModel>
         (
-            particleProperties.subOrEmptyDict("wallHydrodynamics")
+            particleProperties.subOrEmptyDict("wallHydrodynamics"),
+            "model",
+            "wallHydrodynamics model"
         )
     );
 

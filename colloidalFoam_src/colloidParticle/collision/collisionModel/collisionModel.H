@@ -50,14 +50,6 @@ public:
 
         collisionModel(const dictionary&, const polyMesh&) {}
 
-    //- Select the model named by the `model` keyword of dict (the
-    //  `collision` sub-dictionary; default none)
-    static autoPtr<collisionModel> New
-    (
-        const dictionary& dict,
-        const polyMesh& mesh
-    );
-
     virtual ~collisionModel() = default;
 
 

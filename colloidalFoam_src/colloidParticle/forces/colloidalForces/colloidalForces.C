@@ -1,13 +1,14 @@
 #include "colloidalForces.H"
+#include "selectModel.H"
 
 constexpr Foam::scalar Foam::colloidalForces::defaultMinSeparation;
 
 
 Foam::colloidalForces::colloidalForces(const dictionary& dict)
 :
-    vanDerWaals_(vanDerWaalsModel::New(dict)),
-    doubleLayer_(doubleLayerModel::New(dict)),
-    hydrophobic_(hydrophobicModel::New(dict)),
+    vanDerWaals_(selectModel<vanDerWaalsModel>(dict, "vanDerWaals", "vanDerWaals")),
+    doubleLayer_(selectModel<doubleLayerModel>(dict, "doubleLayer", "doubleLayer")),
+    hydrophobic_(selectModel<hydrophobicModel>(dict, "hydrophobic", "hydrophobic")),
     cutoffDiameters_(dict.getOrDefault<scalar>("cutoff", 10)),
     forceLimit_(dict.getOrDefault<scalar>("forceLimit", GREAT)),
     minSeparation_

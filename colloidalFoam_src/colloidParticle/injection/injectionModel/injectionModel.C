@@ -144,29 +144,6 @@ Foam::injectionModel::injectionModel
 }
 
 
-Foam::autoPtr<Foam::injectionModel> Foam::injectionModel::New
-(
-    const dictionary& dict
-)
-{
-    const word modelType(dict.getOrDefault<word>("model", "none"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "injection model",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<injectionModel>(cstrIter()(dict));
-}
-
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 

@@ -173,10 +173,6 @@ public:
         //- Read the keys common to all models (none when readKeys is false)
         injectionModel(const dictionary& dict, const bool readKeys = true);
 
-    //- Select the model named by the `model` keyword of dict (the
-    //  `injection` sub-dictionary; default none)
-    static autoPtr<injectionModel> New(const dictionary& dict);
-
     virtual ~injectionModel() = default;
 
 

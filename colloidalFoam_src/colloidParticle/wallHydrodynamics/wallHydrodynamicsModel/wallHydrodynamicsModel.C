@@ -22,27 +22,6 @@ Foam::wallHydrodynamicsModel::wallHydrodynamicsModel(const dictionary& dict)
 }
 
 
-Foam::autoPtr<Foam::wallHydrodynamicsModel>
-Foam::wallHydrodynamicsModel::New(const dictionary& dict)
-{
-    const word modelType(dict.getOrDefault<word>("model", "none"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "wallHydrodynamics model",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<wallHydrodynamicsModel>(cstrIter()(dict));
-}
-
 
 Foam::wallHydrodynamicsModel::corrections
 Foam::wallHydrodynamicsModel::at(const scalar h, const scalar a) const

@@ -84,9 +84,6 @@ public:
 
         explicit wallHydrodynamicsModel(const dictionary& dict);
 
-    //- Select the model named by the `model` keyword of dict (default none)
-    static autoPtr<wallHydrodynamicsModel> New(const dictionary& dict);
-
     virtual ~wallHydrodynamicsModel() = default;
 
 

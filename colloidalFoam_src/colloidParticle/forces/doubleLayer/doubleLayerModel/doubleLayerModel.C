@@ -7,29 +7,6 @@ namespace Foam
 }
 
 
-Foam::autoPtr<Foam::doubleLayerModel> Foam::doubleLayerModel::New
-(
-    const dictionary& dict
-)
-{
-    const word modelType(dict.getOrDefault<word>("doubleLayer", "none"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "doubleLayer",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<doubleLayerModel>(cstrIter()(dict));
-}
-
 
 // CODATA 2018 constants (physics.md, Conventions and constants; exact where
 // defined)

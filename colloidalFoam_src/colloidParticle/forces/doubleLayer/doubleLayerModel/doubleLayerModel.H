@@ -66,9 +66,6 @@ public:
 
         explicit doubleLayerModel(const dictionary&) {}
 
-    //- Select the model named by the `doubleLayer` keyword of dict
-    static autoPtr<doubleLayerModel> New(const dictionary& dict);
-
     virtual ~doubleLayerModel() = default;
 
 

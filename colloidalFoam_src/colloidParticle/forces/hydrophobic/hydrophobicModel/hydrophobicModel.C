@@ -7,29 +7,6 @@ namespace Foam
 }
 
 
-Foam::autoPtr<Foam::hydrophobicModel> Foam::hydrophobicModel::New
-(
-    const dictionary& dict
-)
-{
-    const word modelType(dict.getOrDefault<word>("hydrophobic", "none"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "hydrophobic",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<hydrophobicModel>(cstrIter()(dict));
-}
-
 
 Foam::scalar Foam::hydrophobicModel::readFinite
 (

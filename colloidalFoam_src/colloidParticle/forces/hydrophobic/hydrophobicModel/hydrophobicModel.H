@@ -57,9 +57,6 @@ public:
 
         explicit hydrophobicModel(const dictionary&) {}
 
-    //- Select the model named by the `hydrophobic` keyword (default none)
-    static autoPtr<hydrophobicModel> New(const dictionary& dict);
-
     virtual ~hydrophobicModel() = default;
 
 

@@ -44,9 +44,6 @@ public:
 
         explicit vanDerWaalsModel(const dictionary&) {}
 
-    //- Select the model named by the `vanDerWaals` keyword of dict
-    static autoPtr<vanDerWaalsModel> New(const dictionary& dict);
-
     virtual ~vanDerWaalsModel() = default;
 
 
