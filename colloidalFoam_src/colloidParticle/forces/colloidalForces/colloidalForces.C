@@ -20,13 +20,21 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
         )
     ),
     particleParticle_(dict.getOrDefault<bool>("particleParticle", false)),
-    decayLength_(GREAT),
-    active_
-    (
-        vanDerWaals_->active() || doubleLayer_->active()
-     || hydrophobic_->active()
-    )
+    decayLength_(GREAT)
 {
+    const surfaceForceModel* families[] =
+    {
+        vanDerWaals_.get(), doubleLayer_.get(), hydrophobic_.get()
+    };
+    for (const surfaceForceModel* model : families)
+    {
+        if (model->active())
+        {
+            models_.append(model);
+            decayLength_ = min(decayLength_, model->decayLength());
+        }
+    }
+
     if
     (
         !(cutoffDiameters_ > 0) || !(forceLimit_ > 0)
@@ -50,12 +58,6 @@ Foam::colloidalForces::colloidalForces(const dictionary& dict)
             << " vanDerWaals none, Gregory or SchenkelKitchener (or set"
             << " particleParticle false)" << exit(FatalIOError);
     }
-
-    if (doubleLayer_->active())
-    {
-        decayLength_ = 1/doubleLayerModel::electrolyte(dict).kappa;
-    }
-    decayLength_ = min(decayLength_, hydrophobic_->decayLength());
 }
 
 
@@ -66,9 +68,11 @@ Foam::scalar Foam::colloidalForces::force(const scalar h, const scalar a) const
         return 0;
     }
     const scalar hf = max(h, minSeparation_);
-    const scalar F =
-        vanDerWaals_->force(hf, a) + doubleLayer_->force(hf, a)
-      + hydrophobic_->force(hf, a);
+    scalar F = 0;
+    forAll(models_, i)
+    {
+        F += models_[i].force(hf, a);
+    }
     return sign(F)*min(mag(F), forceLimit_);
 }
 
@@ -85,10 +89,11 @@ Foam::scalar Foam::colloidalForces::forceSphereSphere
         return 0;
     }
     const scalar hf = max(h, minSeparation_);
-    const scalar F =
-        vanDerWaals_->forceSphereSphere(hf, a1, a2)
-      + doubleLayer_->forceSphereSphere(hf, a1, a2)
-      + hydrophobic_->forceSphereSphere(hf, a1, a2);
+    scalar F = 0;
+    forAll(models_, i)
+    {
+        F += models_[i].forceSphereSphere(hf, a1, a2);
+    }
     return sign(F)*min(mag(F), forceLimit_);
 }
 

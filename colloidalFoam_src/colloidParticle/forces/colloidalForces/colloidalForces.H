@@ -43,6 +43,7 @@ SourceFiles
 #include "vanDerWaalsModel.H"
 #include "doubleLayerModel.H"
 #include "hydrophobicModel.H"
+#include "UPtrList.H"
 
 namespace Foam
 {
@@ -54,6 +55,10 @@ class colloidalForces
         autoPtr<vanDerWaalsModel> vanDerWaals_;
         autoPtr<doubleLayerModel> doubleLayer_;
         autoPtr<hydrophobicModel> hydrophobic_;
+
+        //- The families that are not `none`, in the order above: the
+        //  force is their sum
+        UPtrList<const surfaceForceModel> models_;
 
         //- Force evaluated only for 0 < h < cutoff*d (physics.md, Cutoff and
         //  force limit)
@@ -74,10 +79,6 @@ class colloidalForces
         //  the double layer, the hydrophobic decay lengths (GREAT when no
         //  model has one)
         scalar decayLength_;
-
-        //- Whether any model is not `none` (asked per particle sub-step:
-        //  kept, not three virtual calls each time)
-        bool active_;
 
 
     // Private Member Functions
@@ -112,7 +113,7 @@ public:
         scalar decayLength() const { return decayLength_; }
 
         //- False when every model is `none`
-        bool active() const { return active_; }
+        bool active() const { return !models_.empty(); }
 
         //- Colloidal force magnitude (positive repulsive) on a sphere of
         //  radius a at separation h: VdW + EDL + hydrophobic, zero outside

@@ -60,6 +60,9 @@ public:
 
     // Member Functions
 
+        //- The Debye length 1/kappa [m] (physics.md, Electric double layer)
+        scalar decayLength() const override { return 1/el_.kappa; }
+
         //- Sphere-plate force [N], Eq. 4.38
         scalar force(const scalar h, const scalar a) const override;
 

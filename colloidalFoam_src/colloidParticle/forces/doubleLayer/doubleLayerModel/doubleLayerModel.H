@@ -11,7 +11,8 @@ Description
     constant/particleProperties.  Forces are positive for repulsion.
 
     The electrolyte (concentration, valence, T, epsilonR, zetaParticle,
-    zetaWall) is read by the concrete models through readElectrolyte().
+    zetaWall) is read by the concrete models through electrolyte.  The
+    interface is surfaceForceModel's; `none`: noSurfaceForce.
 
 SourceFiles
     doubleLayerModel.C
@@ -21,6 +22,7 @@ SourceFiles
 #ifndef doubleLayerModel_H
 #define doubleLayerModel_H
 
+#include "surfaceForceModel.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -29,6 +31,8 @@ namespace Foam
 {
 
 class doubleLayerModel
+:
+    public surfaceForceModel
 {
 public:
 
@@ -69,25 +73,7 @@ public:
     virtual ~doubleLayerModel() = default;
 
 
-    // Member Functions
-
-        //- False for the `none` model
-        virtual bool active() const { return true; }
-
-        //- Sphere-plate force [N] at surface separation h [m], radius a [m]
-        virtual scalar force(const scalar h, const scalar a) const = 0;
-
-        //- Sphere-plate interaction energy [J]
-        virtual scalar energy(const scalar h, const scalar a) const = 0;
-
-        //- Sphere-sphere force [N] for radii a1, a2 (physics.md, Sphere-sphere
-        //  forces)
-        virtual scalar forceSphereSphere
-        (
-            const scalar h,
-            const scalar a1,
-            const scalar a2
-        ) const = 0;
+    // The force, energy and sphere-sphere force: surfaceForceModel
 };
 
 } // End namespace Foam

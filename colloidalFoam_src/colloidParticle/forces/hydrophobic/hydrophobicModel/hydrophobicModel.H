@@ -11,7 +11,8 @@ Description
     doubleExponential), the third force family of colloidalForces beside
     Van der Waals and the double layer.  Surface-force-apparatus forms F/R
     with R the sphere radius; positive for repulsion (so C0, C1, C2 < 0 and
-    K > 0 attract).  The twin of pycolloid.physics.hydrophobic_force.
+    K > 0 attract).  The twin of pycolloid.physics.hydrophobic_force.  The
+    interface is surfaceForceModel's; `none`: noSurfaceForce.
 
 SourceFiles
     hydrophobicModel.C
@@ -21,6 +22,7 @@ SourceFiles
 #ifndef hydrophobicModel_H
 #define hydrophobicModel_H
 
+#include "surfaceForceModel.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -29,6 +31,8 @@ namespace Foam
 {
 
 class hydrophobicModel
+:
+    public surfaceForceModel
 {
 protected:
 
@@ -60,19 +64,7 @@ public:
     virtual ~hydrophobicModel() = default;
 
 
-    // Member Functions
-
-        //- False for the `none` model
-        virtual bool active() const { return true; }
-
-        //- Shortest decay length [m] (GREAT for a power law)
-        virtual scalar decayLength() const { return GREAT; }
-
-        //- Sphere-plate force [N] at surface separation h [m], radius a [m]
-        virtual scalar force(const scalar h, const scalar a) const = 0;
-
-        //- Sphere-plate energy [J], V = int_h^inf F dh'
-        virtual scalar energy(const scalar h, const scalar a) const = 0;
+    // Member Functions (the others: surfaceForceModel)
 
         //- Sphere-sphere force [N] for radii a1, a2 (reduced radius)
         scalar forceSphereSphere
@@ -80,7 +72,7 @@ public:
             const scalar h,
             const scalar a1,
             const scalar a2
-        ) const
+        ) const override
         {
             return force(h, a1*a2/(a1 + a2));
         }

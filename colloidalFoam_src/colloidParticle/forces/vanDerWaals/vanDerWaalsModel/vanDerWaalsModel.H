@@ -8,6 +8,7 @@ Description
     Sphere-sphere forces).  Selected by the keyword `vanDerWaals` in the
     `colloidal` sub-dictionary of constant/particleProperties.  Forces are
     positive for repulsion, so attractive Van der Waals forces are negative.
+    The interface is surfaceForceModel's; `none`: noSurfaceForce.
 
 SourceFiles
     vanDerWaalsModel.C
@@ -17,6 +18,7 @@ SourceFiles
 #ifndef vanDerWaalsModel_H
 #define vanDerWaalsModel_H
 
+#include "surfaceForceModel.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -25,6 +27,8 @@ namespace Foam
 {
 
 class vanDerWaalsModel
+:
+    public surfaceForceModel
 {
 public:
 
@@ -47,28 +51,7 @@ public:
     virtual ~vanDerWaalsModel() = default;
 
 
-    // Member Functions
-
-        //- False for the `none` model, so the cloud can skip the wall search
-        virtual bool active() const { return true; }
-
-        //- Sphere-plate force [N] at surface separation h [m], radius a [m]
-        virtual scalar force(const scalar h, const scalar a) const = 0;
-
-        //- Sphere-plate interaction energy [J]
-        virtual scalar energy(const scalar h, const scalar a) const = 0;
-
-        //- False for a model with no sphere-sphere form (Czarnecki)
-        virtual bool hasSphereSphere() const { return true; }
-
-        //- Sphere-sphere force [N] for radii a1, a2 (physics.md, Sphere-sphere
-        //  forces)
-        virtual scalar forceSphereSphere
-        (
-            const scalar h,
-            const scalar a1,
-            const scalar a2
-        ) const = 0;
+    // The force, energy and sphere-sphere force: surfaceForceModel
 };
 
 } // End namespace Foam
