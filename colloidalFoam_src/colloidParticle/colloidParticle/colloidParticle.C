@@ -5,10 +5,61 @@
 #include "symmetryPlanePolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "mathematicalConstants.H"
+#include "particleSuSp.H"
 
 namespace Foam
 {
     defineTemplateTypeNameAndDebug(Cloud<colloidParticle>, 0);
+}
+
+
+// * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace
+{
+    //- Schiller-Naumann drag per unit mass, Eqs. 4.11-4.12 (physics.md,
+    //  Drag), on a particle of diameter d at velocity U in fluid at Uc, as a
+    //  tensor in the frame of the nearest wall (normal n, corrections
+    //  lambda; physics.md, Wall hydrodynamics): normal Dc lambdaPerp
+    //  (U_f,n - u_n), tangential Dc (f* U_f,t - lambdaPar u_t)
+    particleSuSp dragSuSp
+    (
+        const colloidCloud& cloud,
+        const scalar d,
+        const vector& U,
+        const vector& Uc,
+        const vector& n,
+        const wallHydrodynamicsModel::corrections& lambda
+    )
+    {
+        const scalar nu = cloud.nu();
+        const scalar Re = mag(Uc - U)*d/nu;
+        const scalar ReFunc = Re > 0.01 ? 1 + 0.15*pow(Re, 0.687) : 1;
+        const scalar Dc = (24*nu/d)*ReFunc*0.75*cloud.rho()/(d*cloud.rhop());
+
+        particleSuSp drag;
+        drag.Su = Dc*Uc;
+        drag.Sp = Dc*lambda.par;
+        drag.SpNormal = Dc*lambda.perp;
+        if (lambda.perp != 1 || lambda.par != 1 || lambda.shear != 1)
+        {
+            const vector Ucn = (Uc & n)*n;
+            drag.Su = Dc*(lambda.perp*Ucn + lambda.shear*(Uc - Ucn));
+        }
+        return drag;
+    }
+
+    //- Weight less buoyancy per unit mass, (1 - rho/rhop) g (physics.md,
+    //  Gravity and buoyancy): explicit
+    particleSuSp weightSuSp(const colloidCloud& cloud, const vector& g)
+    {
+        particleSuSp weight;
+        weight.Su = (1 - cloud.rho()/cloud.rhop())*g;
+        return weight;
+    }
+}
 }
 
 
@@ -147,16 +198,7 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     const scalar trackTime
 )
 {
-    const scalar rhop = cloud.rhop();
-    const scalar rho = cloud.rho();
-    const scalar nu = cloud.nu();
-
-    // Schiller-Naumann drag per unit mass, Eqs. 4.11-4.12 (physics.md, Drag)
-    const scalar Re = mag(Uc - U_)*d_/nu;
-    const scalar ReFunc = Re > 0.01 ? 1 + 0.15*pow(Re, 0.687) : 1;
-    const scalar Dc = (24*nu/d_)*ReFunc*0.75*rho/(d_*rhop);
-
-    const scalar m = mass(rhop);
+    const scalar m = mass(cloud.rhop());
 
     // Colloidal force of the nearest wall at the current position (physics.md,
     // Colloidal forces at a wall)
@@ -164,62 +206,50 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     result.wall = probeWall(cloud);
     const wallState& wall = result.wall;
     const vector& nWall = wall.n;
-    const wallHydrodynamicsModel::corrections& lambda = wall.lambda;
-    const bool isotropic = lambda.perp == 1 && lambda.par == 1;
 
-    // Drag as a tensor in the frame of the nearest wall: normal
-    // Dc lambdaPerp (U_f,n - u_n), tangential Dc (f* U_f,t - lambdaPar u_t)
-    const scalar Dn = Dc*lambda.perp;
-    const scalar Dt = Dc*lambda.par;
-    vector DcUc = Dc*Uc;
-    if (!isotropic || lambda.shear != 1)
-    {
-        const vector Ucn = (Uc & nWall)*nWall;
-        DcUc = Dc*(lambda.perp*Ucn + lambda.shear*(Uc - Ucn));
-    }
+    // physics.md, Velocity update (Eq. 4.7): each force gives its explicit
+    // part and implicit coefficients, summed, then solved in one step.  A
+    // Brownian kick being spent is held apart (Ub_, brownianKick).
+    const particleSuSp drag = dragSuSp(cloud, d_, U_, Uc, nWall, wall.lambda);
+    particleSuSp forces = drag;
+    forces += weightSuSp(cloud, g);
 
-    // Eq. 4.7: explicit forces ("Su") in the numerator -- gravity, the
-    // wall's and the other particles' colloidal forces (physics.md, Colloidal
-    // forces at a wall; Sphere-sphere forces) --, drag implicit ("Sp"): Dt in
-    // every direction, Dn (and the colloidal Sp) normal.  A Brownian kick being
-    // spent is held apart (Ub_, brownianKick).
-    const vector Su = U_ + dt*(DcUc + (1 - rho/rhop)*g + (Fc_ + Fp_)/m);
-    U_ = Su/(1 + dt*Dt);
-
-    // Where the force falls with h (dF/dh < 0, a restoring force)
-    // it is linearised about this position over the next displacement,
+    // The wall's and the other particles' colloidal forces (physics.md,
+    // Colloidal forces at a wall; Sphere-sphere forces): explicit.  Where
+    // the wall force falls with h (dF/dh < 0, a restoring force) it is
+    // linearised about this position over the next displacement,
     // F(h + tau u_n) ~ F + dF/dh tau u_n, tau the next sub-step: its
-    // implicit part ("Sp") joins drag's in the normal direction.  Stable
-    // for any dt; the resting point F = weight is unchanged.  tau: what is
-    // left of the step (else a whole step), cut by the sub-step bounds at
-    // the velocity this gives (twice: each cut raises the velocity, the
-    // bound then only shortens the step, so the damping errs on the safe
-    // side).  A Brownian kick gets the same Sp for its own sub-step.
-    scalar Sp = 0;
+    // implicit part joins drag's along the normal.  Stable for any dt; the
+    // resting point F = weight is unchanged.  tau: what is left of the step
+    // (else a whole step), cut by the sub-step bounds at the velocity this
+    // gives (twice: each cut raises the velocity, the bound then only
+    // shortens the step, so the damping errs on the safe side).  A Brownian
+    // kick gets the same Sp for its own sub-step.
+    particleSuSp colloidal;
+    colloidal.Su = (Fc_ + Fp_)/m;
     if (wall.dFdh < 0 && dt > 0)
     {
+        const vector Ustar = U_ + dt*(forces.Su + colloidal.Su);
+        const scalar uStarN = mag(Ustar & nWall);
         const scalar left = (1 - stepFraction())*trackTime;
         scalar tau = left > 1e-12*trackTime ? left : trackTime;
-        for (int iter = 0; iter < 2; ++iter)
+        for (int iter = 0; iter < 2 && cloud.subStepping(); ++iter)
         {
-            Sp = -wall.dFdh*dt*tau/m;
-            if (!cloud.subStepping())
-            {
-                break;
-            }
-            const scalar un = mag(Su & nWall)/(1 + dt*Dn + Sp);
+            const scalar Sp = -wall.dFdh*tau/m;
+            const scalar un = uStarN/(1 + dt*(drag.SpNormal + Sp));
             tau = min
             (
                 tau,
-                subStepFraction(cloud, wall, un, Dn, trackTime)*trackTime
+                subStepFraction(cloud, wall, un, drag.SpNormal, trackTime)
+               *trackTime
             );
         }
-        Sp = -wall.dFdh*dt*tau/m;
+        // physics.md's Sp is this times dt
+        colloidal.SpNormal = -wall.dFdh*tau/m;
     }
-    if ((Sp > 0 || !isotropic) && dt > 0)
-    {
-        U_ += ((Su & nWall)*(1/(1 + dt*Dn + Sp) - 1/(1 + dt*Dt)))*nWall;
-    }
+    forces += colloidal;
+
+    U_ = implicitVelocity(U_, forces, nWall, dt);
 
     // physics.md, Two-way coupling: the fluid gains the momentum the drag took
     // from the particle, m Dc (u_new - U_f) dt with the implicit velocity of
@@ -227,15 +257,17 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     // U_f,n + f* U_f,t))
     if (cloud.coupling().twoWay())
     {
+        const wallHydrodynamicsModel::corrections& lambda = wall.lambda;
         vector dP;
-        if (isotropic && lambda.shear == 1)
+        if (lambda.perp == 1 && lambda.par == 1 && lambda.shear == 1)
         {
-            dP = m*Dc*dt*(U_ - Uc);
+            dP = m*drag.Sp*dt*(U_ - Uc);
         }
         else
         {
-            const vector dragU = Dt*U_ + (Dn - Dt)*(U_ & nWall)*nWall;
-            dP = m*dt*(dragU - DcUc);
+            const vector dragU =
+                drag.Sp*U_ + (drag.SpNormal - drag.Sp)*(U_ & nWall)*nWall;
+            dP = m*dt*(dragU - drag.Su);
         }
         cloud.coupling().add(sourceCell, dP);
         selfImpulse_ += dP;
@@ -243,8 +275,10 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
 
     if (cloud.subStepping())
     {
-        result.maxFraction =
-            subStepFraction(cloud, wall, mag(U_ & nWall), Dn, trackTime);
+        result.maxFraction = subStepFraction
+        (
+            cloud, wall, mag(U_ & nWall), drag.SpNormal, trackTime
+        );
     }
 
     return result;
