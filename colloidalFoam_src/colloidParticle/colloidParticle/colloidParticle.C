@@ -52,12 +52,10 @@ namespace
     }
 
     //- Weight less buoyancy per unit mass, (1 - rho/rhop) g (physics.md,
-    //  Gravity and buoyancy): explicit
-    particleSuSp weightSuSp(const colloidCloud& cloud, const vector& g)
+    //  Gravity and buoyancy): an explicit part alone
+    vector buoyantWeight(const colloidCloud& cloud, const vector& g)
     {
-        particleSuSp weight;
-        weight.Su = (1 - cloud.rho()/cloud.rhop())*g;
-        return weight;
+        return (1 - cloud.rho()/cloud.rhop())*g;
     }
 }
 }
@@ -207,12 +205,12 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     const wallState& wall = result.wall;
     const vector& nWall = wall.n;
 
-    // physics.md, Velocity update (Eq. 4.7): each force gives its explicit
-    // part and implicit coefficients, summed, then solved in one step.  A
+    // physics.md, Velocity update (Eq. 4.7): each force adds its explicit
+    // part and implicit coefficients to the sum, then one solve.  A
     // Brownian kick being spent is held apart (Ub_, brownianKick).
     const particleSuSp drag = dragSuSp(cloud, d_, U_, Uc, nWall, wall.lambda);
     particleSuSp forces = drag;
-    forces += weightSuSp(cloud, g);
+    forces.Su += buoyantWeight(cloud, g);
 
     // The wall's and the other particles' colloidal forces (physics.md,
     // Colloidal forces at a wall; Sphere-sphere forces): explicit.  Where
@@ -225,11 +223,10 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
     // gives (twice: each cut raises the velocity, the bound then only
     // shortens the step, so the damping errs on the safe side).  A Brownian
     // kick gets the same Sp for its own sub-step.
-    particleSuSp colloidal;
-    colloidal.Su = (Fc_ + Fp_)/m;
+    forces.Su += (Fc_ + Fp_)/m;
     if (wall.dFdh < 0 && dt > 0)
     {
-        const vector Ustar = U_ + dt*(forces.Su + colloidal.Su);
+        const vector Ustar = U_ + dt*forces.Su;
         const scalar uStarN = mag(Ustar & nWall);
         const scalar left = (1 - stepFraction())*trackTime;
         scalar tau = left > 1e-12*trackTime ? left : trackTime;
@@ -245,9 +242,8 @@ Foam::colloidParticle::updateResult Foam::colloidParticle::updateVelocity
             );
         }
         // physics.md's Sp is this times dt
-        colloidal.SpNormal = -wall.dFdh*tau/m;
+        forces.SpNormal += -wall.dFdh*tau/m;
     }
-    forces += colloidal;
 
     U_ = implicitVelocity(U_, forces, nWall, dt);
 
