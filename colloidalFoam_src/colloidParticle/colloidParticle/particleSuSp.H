@@ -13,7 +13,8 @@ Description
         u' = (u + dt Su)/(1 + dt Sp)          tangentially
         u' = (u + dt Su)/(1 + dt SpNormal)    along n
 
-    The forces' parts are summed (+=), then solved once (implicitVelocity).
+    Each force adds the parts it has to the sum, then one solve
+    (implicitVelocity).
 
 \*---------------------------------------------------------------------------*/
 
@@ -36,14 +37,6 @@ struct particleSuSp
 
     //- Implicit coefficient along the wall normal [1/s]
     scalar SpNormal = 0;
-
-    particleSuSp& operator+=(const particleSuSp& f)
-    {
-        Su += f.Su;
-        Sp += f.Sp;
-        SpNormal += f.SpNormal;
-        return *this;
-    }
 };
 
 
