@@ -204,7 +204,7 @@ def test_the_numpy_models_are_the_registry() -> None:
     assert physics.VDW_MODELS == models.VAN_DER_WAALS.names == scene.VAN_DER_WAALS_MODELS
     assert physics.EDL_MODELS == models.DOUBLE_LAYER.names == scene.DOUBLE_LAYER_MODELS
     assert physics.HYDROPHOBIC_MODELS == models.HYDROPHOBIC.names == scene.HYDROPHOBIC_MODELS
-    assert physics.VDW_SPHERE_SPHERE_MODELS == ("none", "Gregory", "SchenkelKitchener")
+    assert physics.VDW_SPHERE_SPHERE_MODELS == tuple(m.name for m in models.VAN_DER_WAALS.models if m.sphere_sphere)
     assert (physics.T_DEFAULT, physics.EPS_R_DEFAULT, physics.WAVELENGTH_DEFAULT) == (298.15, 78.5, 1e-7)
     # each hydrophobic model's NumPy twin needs exactly the registry's keys
     for m in models.HYDROPHOBIC.models[1:]:

@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from pycolloid import forcetable as ft
+from pycolloid import models
 from pycolloid import physics as p
 from pycolloid.errors import PycolloidError, SolverError
 from pycolloid.foamenv import run_tool
@@ -30,8 +31,8 @@ D2 = 2e-6  # second sphere of the sphere-sphere columns [m]
 H = np.geomspace(
     0.1e-9, 10e-6, 51
 )  # 0.1 nm .. 10 um; the last point is the 10 d cutoff
-VDW = ("Gregory", "SchenkelKitchener", "Czarnecki")
-EDL = ("constantCharge", "constantPotential", "LSA")
+VDW = models.VAN_DER_WAALS.names[1:]  # every model but none (the registry, pycolloid.models)
+EDL = models.DOUBLE_LAYER.names[1:]
 CONCENTRATIONS = (0.1, 0.01, 0.001)
 CASES = [(v, e, c) for v in VDW for e in EDL for c in CONCENTRATIONS]
 RTOL = 1e-12
@@ -104,7 +105,7 @@ def test_solver_forces_equal_numpy(
 
 
 @pytest.mark.parametrize(
-    ("vdw", "edl", "concentration"), [c for c in CASES if c[0] != "Czarnecki"]
+    ("vdw", "edl", "concentration"), [c for c in CASES if models.VAN_DER_WAALS.model(c[0]).sphere_sphere]
 )
 def test_solver_sphere_sphere_forces_equal_numpy(
     tables, vdw: str, edl: str, concentration: float
