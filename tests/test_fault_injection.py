@@ -326,7 +326,7 @@ def test_sigkill_of_pycolloid_leaves_no_solver_running(solver: Path, tmp_path: P
     # may land while the solver writes a time: that time is then incomplete, set aside, and the one before
     # it is the latest complete one.
     state = case_state(case)
-    complete = max(t for t in time_dirs(case) if time_problem(case, t) is None)
+    complete = max([state.start_time] + [t for t in state.result_times if time_problem(case, t) is None])
     assert complete >= state.latest - 0.2 - 1e-9  # at most the time being written is lost
     _set_entry(case / "system" / "controlDict", "endTime", repr(round(state.latest + 0.2, 9)))
     result = run_case(case, np=n_procs, resume=True, progress=False)

@@ -89,7 +89,7 @@ Foam::colloidCloud::colloidCloud
     brownian_
     (
         optionalDict(particleProperties_, "brownian"),
-        colloidalDict_.getOrDefault<scalar>("T", 298.15)
+        surfaceForceModel::temperature(colloidalDict_)
     ),
     hydrodynamics_
     (

@@ -23,7 +23,7 @@ Foam::doubleLayerModel::electrolyte::electrolyte(const dictionary& dict)
 {
     const scalar c = dict.get<scalar>("concentration");
     const scalar z = dict.getOrDefault<scalar>("valence", 1);
-    const scalar T = dict.getOrDefault<scalar>("T", 298.15);
+    const scalar T = surfaceForceModel::temperature(dict);
     const scalar epsR = dict.getOrDefault<scalar>("epsilonR", 78.5);
 
     if (c <= 0 || z <= 0 || T <= 0 || epsR <= 0)

@@ -17,6 +17,7 @@ Description
 
 #include "scalar.H"
 #include "word.H"
+#include "dictionary.H"
 
 namespace Foam
 {
@@ -26,6 +27,14 @@ class surfaceForceModel
 public:
 
     virtual ~surfaceForceModel() = default;
+
+    //- The temperature [K] of the colloidal dictionary, default 298.15 K
+    //  (physics.md, Conventions and constants): the one default of every
+    //  reader (the double layer, Brownian motion)
+    static scalar temperature(const dictionary& dict)
+    {
+        return dict.getOrDefault<scalar>("T", 298.15);
+    }
 
 
     // Member Functions

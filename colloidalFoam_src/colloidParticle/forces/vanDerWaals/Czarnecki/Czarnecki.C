@@ -22,7 +22,7 @@ Foam::vanDerWaalsModels::Czarnecki::Czarnecki(const dictionary& dict)
 {
     using constant::mathematical::pi;
 
-    const scalar lambda = dict.getOrDefault<scalar>("wavelength", 1e-7);
+    const scalar lambda = wavelength(dict);
     if (!(lambda > 0) || !std::isfinite(A_))
     {
         FatalIOErrorInFunction(dict)

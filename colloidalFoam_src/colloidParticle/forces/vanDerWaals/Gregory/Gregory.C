@@ -38,7 +38,7 @@ Foam::vanDerWaalsModels::Gregory::Gregory(const dictionary& dict)
 :
     vanDerWaalsModel(dict),
     A_(dict.get<scalar>("hamaker")),
-    lambda_(dict.getOrDefault<scalar>("wavelength", 1e-7))
+    lambda_(wavelength(dict))
 {
     if (!(lambda_ > 0) || !std::isfinite(A_))
     {

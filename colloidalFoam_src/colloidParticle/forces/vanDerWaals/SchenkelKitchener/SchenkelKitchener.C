@@ -26,7 +26,7 @@ Foam::vanDerWaalsModels::SchenkelKitchener::SchenkelKitchener
 :
     vanDerWaalsModel(dict),
     A_(dict.get<scalar>("hamaker")),
-    lambda_(dict.getOrDefault<scalar>("wavelength", 1e-7))
+    lambda_(wavelength(dict))
 {
     if (!(lambda_ > 0) || !std::isfinite(A_))
     {

@@ -50,6 +50,13 @@ public:
 
     virtual ~vanDerWaalsModel() = default;
 
+    //- The retardation wavelength [m] of the colloidal dictionary, default
+    //  1e-7 m (physics.md, Van der Waals): one default for every model
+    static scalar wavelength(const dictionary& dict)
+    {
+        return dict.getOrDefault<scalar>("wavelength", 1e-7);
+    }
+
 
     // The force, energy and sphere-sphere force: surfaceForceModel
 };
