@@ -67,6 +67,7 @@ from pycolloid import foamfile, physics
 from pycolloid.physics import deposition as dep
 from pycolloid.results import load_case, read_series
 from pycolloid.scene import Scene
+from pycolloid.verify.attachment import Stretch, stretch  # the middle 80 % downstream of the injection plane
 from pycolloid.verify.common import (
     CaseJob,
     CaseRun,
@@ -88,7 +89,6 @@ SPEC = "docs/deposition_theory.md; physics.md, Adsorption and surface coverage"
 
 CASE = "deposition_long"
 WALLS = ("bottom", "top")  # y = 0 and y = gap
-MIDDLE = (0.1, 0.9)  # the compared stretch: fractions of the wall downstream of the injection plane
 TOLERANCE = 0.03  # each wall's mean flux against the continuum solution with interactions
 MAX_ERROR = 0.01  # the Poisson error of each compared flux (full variant)
 SIGMAS = 3.0  # quick variant, and run against run: or this many combined standard errors
@@ -151,26 +151,6 @@ def jobs(out_dir: Path, full: bool) -> list[CaseJob]:
 # --------------------------------------------------------------------------
 # Theory
 # --------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Stretch:
-    """The compared part of each wall: the middle 80 % downstream of the injection plane [m from the inlet]."""
-
-    x_lo: float
-    x_hi: float
-    width: float
-
-    @property
-    def area(self) -> float:
-        return (self.x_hi - self.x_lo) * self.width
-
-
-def stretch(scene: Scene) -> Stretch:
-    inlet = dep.scene_inlet(scene)
-    length = scene.geometry.lengths[0]
-    lo, hi = (inlet.x2 + f * (length - inlet.x2) for f in MIDDLE)
-    return Stretch(lo, hi, inlet.width)
 
 
 def transient(scene: Scene) -> float:
