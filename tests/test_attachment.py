@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pycolloid import physics
 from pycolloid.physics import deposition as dep
 from pycolloid.study import load_study
 from pycolloid.verify import attachment
@@ -52,6 +53,10 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
         if window < s.max_window:  # the window reaches the target error at the expected rate
             target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
             assert 1 / math.sqrt(expected) <= target * (1 + 1e-9)
+            # ... and is the shortest that does: two writes fewer miss it (or hit the minimum window)
+            shorter = window - 2 * s.write_interval
+            if shorter >= s.min_window:
+                assert 1 / math.sqrt(expected * shorter / window) > target
             checked += 1
     assert checked >= len(points) // 2  # most windows are sized by their error, not by the cap
 
@@ -63,6 +68,16 @@ def test_the_top_wall_is_the_bottom_wall_with_gravity_reversed(quick_points: lis
     # Gravity pulls towards the bottom wall: it collects more than the top one, by a few per cent
     ratio = bottom.theory["continuum"] / top.theory["continuum"]
     assert 1.005 < ratio < 1.1
+    # ... by about the settling Peclet number of the diffusion layer, Pe = v_s delta / D (mid-wall): the
+    # drift v_s carries particles across the layer in delta / v_s against delta^2 / D for diffusion
+    sc = bottom.scene
+    a = dep.scene_radius(sc)
+    D = physics.stokes_einstein(2 * a, nu=sc.fluid.nu, rho=sc.fluid.rho, T=sc.colloidal.T)
+    shear = dep.poiseuille_wall_shear_rate(float(sc.fluid.inlet_velocity[0]), sc.geometry.lengths[1])
+    delta = float(dep.leveque_thickness(0.5 * sc.geometry.lengths[0], D, shear))
+    v_s = 2 * a * a * (sc.particles.rho_p - sc.fluid.rho) * 9.81 / (9 * sc.fluid.nu * sc.fluid.rho)
+    peclet = v_s * delta / D  # 0.037 here; ratio - 1 = 0.042
+    assert 0.67 * peclet < ratio - 1 < 1.5 * peclet
     # ... and gravity makes the difference: weightless, the same wall collects between the two
     weightless = replace(bottom.scene, fluid=replace(bottom.scene.fluid, gravity=(0.0, 0.0, 0.0)))
     assert top.theory["continuum"] < attachment.theory(weightless)["continuum"] < bottom.theory["continuum"]
