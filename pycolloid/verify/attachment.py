@@ -245,17 +245,25 @@ def has_barrier(scene: Scene) -> bool:
     return row.barrier_kT is not None and row.barrier_kT > 0
 
 
-def counting_start(scene: Scene, s: Settings) -> float:
-    """t0: the first write at or after transient · L/(γ δ(L)) (L from the injection plane to the outlet: the
-    absorbing wall's transient) and, with a barrier, after the reflecting wall's fill_time at the end of the
-    compared stretch."""
+def layer_transit(scene: Scene) -> tuple[float, float, float]:
+    """(L/(γ δ(L)) [s], D [m²/s], γ [1/s]): the Lévêque layer's transit over the wall from the injection plane
+    (L from it to the outlet); a multiple of it is an absorbing wall's transient."""
     inlet = dep.scene_inlet(scene)
     length = scene.geometry.lengths[0] - inlet.x2
     a = dep.scene_radius(scene)
     D = physics.stokes_einstein(2 * a, nu=scene.fluid.nu, rho=scene.fluid.rho, T=scene.colloidal.T)
     _, gap, speed = dep._channel(scene)
     shear = dep.poiseuille_wall_shear_rate(speed, gap)
-    need = s.transient * length / (shear * float(dep.leveque_thickness(length, D, shear)))
+    return length / (shear * float(dep.leveque_thickness(length, D, shear))), D, shear
+
+
+def counting_start(scene: Scene, s: Settings) -> float:
+    """t0: the first write at or after transient · L/(γ δ(L)) (L from the injection plane to the outlet: the
+    absorbing wall's transient) and, with a barrier, after the reflecting wall's fill_time at the end of the
+    compared stretch."""
+    inlet = dep.scene_inlet(scene)
+    transit, D, shear = layer_transit(scene)
+    need = s.transient * transit
     if has_barrier(scene):
         need = max(need, fill_time(stretch(scene).x_hi - inlet.x2, D, shear, s.fill_deficit))
     return s.write_interval * math.ceil(need / s.write_interval - 1e-9)
@@ -448,7 +456,8 @@ def solver_cpu_time(case_dir: Path) -> float:
     return float(found[-1]) if found else math.nan
 
 
-def _adsorbed(p: Any) -> np.ndarray:
+def adsorbed_positions(p: Any) -> np.ndarray:
+    """Positions (N x 3) of the adsorbed particles of one write."""
     return p.positions[p.adsorbed] if len(p) else np.zeros((0, 3))
 
 
@@ -462,7 +471,7 @@ def measure(point: Point, case_dir: Path, wall: str = "bottom") -> None:
         return
     gap = point.scene.geometry.lengths[1]
     st = stretch(point.scene)
-    frames = [_adsorbed(res.at(t)) for t in need]
+    frames = [adsorbed_positions(res.at(t)) for t in need]
 
     def count(before: np.ndarray, after: np.ndarray, on: str) -> int:
         new = new_captures(before, after)

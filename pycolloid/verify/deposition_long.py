@@ -63,11 +63,16 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure as MplFigure
 
-from pycolloid import foamfile, physics
+from pycolloid import foamfile
 from pycolloid.physics import deposition as dep
 from pycolloid.results import load_case, read_series
 from pycolloid.scene import Scene
-from pycolloid.verify.attachment import Stretch, stretch  # the middle 80 % downstream of the injection plane
+from pycolloid.verify.attachment import (  # the middle 80 % downstream of the injection plane
+    Stretch,
+    adsorbed_positions,
+    layer_transit,
+    stretch,
+)
 from pycolloid.verify.common import (
     CaseJob,
     CaseRun,
@@ -155,13 +160,7 @@ def jobs(out_dir: Path, full: bool) -> list[CaseJob]:
 
 def transient(scene: Scene) -> float:
     """STEADY L/(γ δ(L)) [s]: the Lévêque layer's transit over the wall from the injection plane (0.1 % at x = L)."""
-    inlet = dep.scene_inlet(scene)
-    length, gap, speed = dep._channel(scene)
-    length -= inlet.x2
-    D = physics.stokes_einstein(2 * dep.scene_radius(scene), nu=scene.fluid.nu, rho=scene.fluid.rho,
-                                T=scene.colloidal.T)
-    shear = dep.poiseuille_wall_shear_rate(speed, gap)
-    return STEADY * length / (shear * float(dep.leveque_thickness(length, D, shear)))
+    return STEADY * layer_transit(scene)[0]
 
 
 @dataclass
@@ -266,10 +265,6 @@ class Measured:
         return int(self.series[f"{wall}_count"][i]) if i >= 0 else 0
 
 
-def _adsorbed(p: Any) -> np.ndarray:
-    return p.positions[p.adsorbed] if len(p) else np.zeros((0, 3))
-
-
 def measure(m: Measured, case_dir: Path, edges: np.ndarray) -> None:
     """Fill in `m` from its case: the deposition table, the window's captures per wall and bin, the costs."""
     m.series = read_series(case_dir)
@@ -287,7 +282,7 @@ def measure(m: Measured, case_dir: Path, edges: np.ndarray) -> None:
                   f"{m.time_reached:.4g} s (cost and flow field only)")
         return
     m.t0, m.t1 = float(after[0]), float(after[-1])
-    new = new_captures(_adsorbed(res.at(m.t0)), _adsorbed(res.at(m.t1)))
+    new = new_captures(adsorbed_positions(res.at(m.t0)), adsorbed_positions(res.at(m.t1)))
     gap = m.scene.geometry.lengths[1]
     m.captures, m.binned = {}, {}
     for wall in WALLS:
