@@ -24,6 +24,7 @@ from typing import Any, Literal
 
 __all__ = [
     "ADSORPTION",
+    "SPLITTING",
     "BLOCKS",
     "BROWNIAN",
     "WALL_HYDRODYNAMICS_BLOCK",
@@ -293,6 +294,20 @@ ADSORPTION = Block("adsorption", (
         bound=POSITIVE, section="physics"),
 ))
 
+# --- physics.md, Importance splitting ------------------------------------------------------------
+
+SPLITTING = Block("splitting", (
+    Key("active", "splitting", "", False, "importance splitting near the walls (physics.md, Importance splitting)",
+        kind="bool", section="physics"),
+    Key("outer", "splitting_outer", "m", 5e-9, "gap h of the first level", bound=POSITIVE, section="physics"),
+    Key("inner", "splitting_inner", "m", 2e-9, "gap h of the last level (<= outer)", bound=POSITIVE,
+        section="physics"),
+    Key("levels", "splitting_levels", "", 4, "levels, evenly spaced in h from outer to inner", kind="int",
+        bound=Bound(ge=1), section="physics"),
+    Key("factor", "splitting_factor", "", 4, "copies per level gained (roulette 1/factor per level lost)",
+        kind="int", bound=Bound(ge=2), section="physics"),
+))
+
 # --- physics.md, Particle collisions --------------------------------------------------------------
 
 COLLISION = Family("model", "collision", "collision", (
@@ -304,7 +319,8 @@ COLLISION = Family("model", "collision", "collision", (
 COLLISION_BLOCK = Block("collision", (), (COLLISION,))
 
 FAMILIES: tuple[Family, ...] = (VAN_DER_WAALS, DOUBLE_LAYER, HYDROPHOBIC, WALL_HYDRODYNAMICS, COLLISION)
-BLOCKS: tuple[Block, ...] = (COLLOIDAL, WALL_HYDRODYNAMICS_BLOCK, BROWNIAN, ADSORPTION, COLLISION_BLOCK)
+BLOCKS: tuple[Block, ...] = (COLLOIDAL, WALL_HYDRODYNAMICS_BLOCK, BROWNIAN, ADSORPTION, SPLITTING,
+                             COLLISION_BLOCK)
 
 
 def scene_key(section: str, name: str) -> Key:

@@ -234,6 +234,13 @@ class Physics:
     #: The sub-steps' displacement length: "decay" (the models' decay length) or "force" (the larger of it and
     #: the force's own |F/(dF/dh)|) (colloidal subStepScale)
     sub_step_scale: str = models.default("physics", "sub_step_scale")
+    #: Importance splitting near the walls (physics.md, Importance splitting): levels evenly spaced in the gap
+    #: h from splitting_outer to splitting_inner [m]; splitting_factor copies per level gained
+    splitting: bool = models.default("physics", "splitting")
+    splitting_outer: float = models.default("physics", "splitting_outer")
+    splitting_inner: float = models.default("physics", "splitting_inner")
+    splitting_levels: int = models.default("physics", "splitting_levels")
+    splitting_factor: int = models.default("physics", "splitting_factor")
 
     @property
     def colloidal_on(self) -> bool:
@@ -936,7 +943,8 @@ def _walls(sec: _Section | None) -> Walls | None:
 
 PHYSICS_KEYS = ("van_der_waals", "double_layer", "collision", "coupling", "adsorption", "H0", "sub_stepping",
                 "brownian", "wall_hydrodynamics", "wall_hydrodynamics_cutoff", "hydrophobic", "particle_particle",
-                "self_induced_velocity", "brownian_bridge", "sub_step_scale")
+                "self_induced_velocity", "brownian_bridge", "sub_step_scale", "splitting", "splitting_outer",
+                "splitting_inner", "splitting_levels", "splitting_factor")
 SUB_STEP_SCALES = models.COLLOIDAL.key("subStepScale").choices
 
 
@@ -959,6 +967,11 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.choice("self_induced_velocity", SELF_INDUCED_VELOCITY_METHODS, "discreteGreen"),
         sec.registered("brownian_bridge"),
         sec.registered("sub_step_scale"),
+        sec.registered("splitting"),
+        sec.registered("splitting_outer"),
+        sec.registered("splitting_inner"),
+        sec.registered("splitting_levels"),
+        sec.registered("splitting_factor"),
     )
     if None in values:
         return None
@@ -973,11 +986,38 @@ def _physics(sec: _Section | None) -> Physics | None:
         sec.problems.add(sec.key("brownian_bridge"), True, "tests Brownian paths for a crossing of the adsorption gap",
                          "brownian = true and adsorption = true, or brownian_bridge = false")
         return None
+    if physics.splitting and not _splitting_ok(sec, physics):
+        return None
     if physics.particle_particle and not physics.colloidal_on:
         sec.problems.add(sec.key("particle_particle"), True, "no colloidal force model is on",
                          "a van_der_waals, double_layer or hydrophobic model, or particle_particle = false")
         return None
     return physics
+
+
+def _splitting_ok(sec: _Section, physics: Physics) -> bool:
+    """Importance splitting's conditions (physics.md, Importance splitting); a problem when one fails."""
+    if physics.splitting_inner > physics.splitting_outer:
+        sec.problems.add(sec.key("splitting_inner"), physics.splitting_inner,
+                         f"above splitting_outer = {physics.splitting_outer:g} m (the levels run inwards)",
+                         "0 < splitting_inner <= splitting_outer [m]")
+        return False
+    if physics.splitting_levels == 1 and physics.splitting_inner != physics.splitting_outer:
+        sec.problems.add(sec.key("splitting_levels"), 1, "one level has one gap",
+                         "splitting_inner = splitting_outer, or splitting_levels >= 2")
+        return False
+    clashes = [name for name, on in (("collision", physics.collision != "none"),
+                                     ("particle_particle", physics.particle_particle),
+                                     ("coupling", physics.coupling == "twoWay")) if on]
+    if clashes or not physics.brownian or not (physics.colloidal_on or physics.adsorption):
+        sec.problems.add(sec.key("splitting"), True,
+                         "copies of one particle are alternative histories: they must not meet or act together"
+                         f"{' (on: ' + ', '.join(clashes) + ')' if clashes else ''}, and without Brownian motion "
+                         "they stay identical",
+                         'brownian = true, a colloidal model or adsorption, collision = "none", '
+                         'particle_particle = false and coupling = "oneWay"; or splitting = false')
+        return False
+    return True
 
 
 COLLOIDAL_KEYS = tuple(k.scene for k in models.COLLOIDAL.all_keys if k.section == "colloidal" and k.scene)

@@ -93,3 +93,34 @@ def test_sub_stepped_large_dt_is_ten_times_cheaper_at_equal_accuracy(solver: Pat
     h_fast, cpu_fast, _ = run(fast, tmp_path / "fast")
     assert abs(h_plain - h_ref) / h_ref < 1e-4 and abs(h_fast - h_ref) / h_ref < 1e-4
     assert cpu_fast * 10 <= cpu_plain, f"CPU {cpu_fast} s sub-stepped vs {cpu_plain} s explicit"
+
+
+def well_scene(n: int, speed: float, steps: int = 1) -> dict[str, Any]:
+    """The attachment scene at 0.03 M (an 8 kT barrier at 1.74 nm, a -4.3 kT well at 7 nm), no injection,
+    `n` particles in the secondary minimum of the bottom wall (h = 6 nm) moving towards it at `speed`."""
+    data = tomllib.loads((ROOT / "cases" / "attachment" / "scene.toml").read_text())
+    data.pop("injection")
+    data["colloidal"]["concentration"] = 0.03
+    data["run"].update(end_time=steps * data["run"]["dt"], write_interval=steps * data["run"]["dt"])
+    d = data["particles"].get("diameter", 5e-7)
+    data["particles"]["list"] = [
+        {"position": [0.002 + 1e-5 * i, d / 2 + 6e-9, 0.001], "diameter": d, "velocity": [0.0, -speed, 0.0]}
+        for i in range(n)]
+    return data
+
+
+def test_a_thermal_velocity_does_not_carry_a_particle_across_the_barrier(solver: Path, tmp_path: Path) -> None:
+    """physics.md, Sub-stepping: a short kick can leave a particle at its thermal speed sqrt(kT/m) = 7.7 mm/s.
+    Followed for the sub-step floor dt/1000 = 1 us it would travel 7 nm, from the well across the 8 kT barrier
+    in one sub-step; the drag relaxes it within ~16 ns, so the drift bound holds down to that time.  Of 40
+    particles leaving the well at 7 mm/s, none may be adsorbed within one 1 ms step (crossing the barrier
+    takes e^8 attempts), and all stay near the well (the barrier's outer side, h > 1.74 nm)."""
+    data = well_scene(40, 7e-3)
+    case = tmp_path / "case"
+    write_case(Scene.from_dict(data), case)
+    run_tool(["blockMesh"], case, "blockMesh")
+    run_tool(["colloidalFoam"], case, "colloidalFoam")
+    last = load_case(case)[-1]
+    assert len(last) == 40
+    assert int(last.adsorbed.sum()) == 0
+    assert float(last.h.min()) > 1.74e-9

@@ -32,7 +32,9 @@ namespace
     {
         injectionDraws = 1,
         collisionDraws = 2,
-        brownianDraws = 3
+        brownianDraws = 3,
+        copyBranches = 4,
+        rouletteDraws = 5
     };
 }
 
@@ -131,6 +133,7 @@ Foam::colloidCloud::colloidCloud
         rho
     ),
     flowHoldsSource_(true),
+    splitting_(optionalDict(particleProperties_, "splitting")),
     accounting_(mesh, cloudName),
     deposition_(mesh, cloudName),
     stepCollisions_(0),
@@ -188,6 +191,27 @@ Foam::colloidCloud::colloidCloud
             << maxSubSteps_ << exit(FatalIOError);
     }
 
+    // Copies of one particle are alternative histories, not neighbours:
+    // they must not meet, nor push the fluid with their joint weight
+    if
+    (
+        splitting_.active()
+     && (
+            collision_->active() || colloidal_.particleParticle()
+         || coupling_.twoWay() || !brownian_.active() || !needsWalls_
+         || Pstream::parRun()
+        )
+    )
+    {
+        FatalIOErrorInFunction(particleProperties_)
+            << "splitting needs Brownian motion and a wall force or "
+            << "adsorption, and no collision model, particle-particle forces"
+            << " or two-way coupling (copies of one particle would meet or "
+            << "act together, or stay identical), in a serial run (copies "
+            << "end their step on the processor they were made on)"
+            << exit(FatalIOError);
+    }
+
     if (readFields)
     {
         colloidParticle::readFields(*this);
@@ -224,6 +248,7 @@ Foam::Random Foam::colloidCloud::particleRandom
 (
     const label origProc,
     const label origId,
+    const label branch,
     const label subStep
 ) const
 {
@@ -232,6 +257,47 @@ Foam::Random Foam::colloidCloud::particleRandom
     h = mix(h ^ std::uint64_t(brownianDraws));
     h = mix(h ^ std::uint64_t(origProc));
     h = mix(h ^ std::uint64_t(origId));
+    if (branch != 0)
+    {
+        h = mix(h ^ std::uint64_t(branch));
+    }
+    h = mix(h ^ std::uint64_t(subStep));
+    return Random(label(h >> 33));
+}
+
+
+Foam::label Foam::colloidCloud::copyBranch
+(
+    const colloidParticle& p,
+    const label subStep,
+    const label copy
+) const
+{
+    std::uint64_t h = mix(std::uint64_t(seed_));
+    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
+    h = mix(h ^ std::uint64_t(copyBranches));
+    h = mix(h ^ std::uint64_t(p.origProc()));
+    h = mix(h ^ std::uint64_t(p.origId()));
+    h = mix(h ^ std::uint64_t(p.branch()));
+    h = mix(h ^ std::uint64_t(subStep));
+    h = mix(h ^ std::uint64_t(copy));
+    // 31 bits, never 0 (0 marks an original particle)
+    return label(h >> 33) | 1;
+}
+
+
+Foam::Random Foam::colloidCloud::rouletteRandom
+(
+    const colloidParticle& p,
+    const label subStep
+) const
+{
+    std::uint64_t h = mix(std::uint64_t(seed_));
+    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
+    h = mix(h ^ std::uint64_t(rouletteDraws));
+    h = mix(h ^ std::uint64_t(p.origProc()));
+    h = mix(h ^ std::uint64_t(p.origId()));
+    h = mix(h ^ std::uint64_t(p.branch()));
     h = mix(h ^ std::uint64_t(subStep));
     return Random(label(h >> 33));
 }
@@ -531,6 +597,7 @@ if (coupling_.twoWay())
         movedNotes_->startNotes(mesh_.time().timeIndex());
     }
     Cloud<colloidParticle>::move(*this, td, dt);
+    moveCopies(td, dt);
 
     // physics.md, Particle collisions
     label nCollisions = 0;
@@ -543,6 +610,30 @@ if (coupling_.twoWay())
     reduceStepTotals(nCollisions);
     accounting_.check("the end of the time step");
     deposition_.write(accounting_);
+}
+
+
+void Foam::colloidCloud::moveCopies
+(
+    colloidParticle::trackingData& td,
+    const scalar dt
+)
+{
+    // Serial only (refused in parallel): a copy ends its step here without
+    // crossing to another processor
+    while (pendingCopies_.size())
+    {
+        DynamicList<colloidParticle*> copies;
+        copies.transfer(pendingCopies_);
+        for (colloidParticle* c : copies)
+        {
+            addParticle(c);
+            if (!c->move(*this, td, dt))
+            {
+                deleteParticle(*c);
+            }
+        }
+    }
 }
 
 

@@ -54,6 +54,7 @@ SourceFiles
 #include "brownianMotion.H"
 #include "wallHydrodynamicsModel.H"
 #include "pairNeighbours.H"
+#include "importanceSplitting.H"
 
 namespace Foam
 {
@@ -151,6 +152,13 @@ class colloidCloud
         //  (false once a steady flow is frozen: nothing to correct)
         bool flowHoldsSource_;
 
+        //- Importance splitting near the walls (physics.md, Importance
+        //  splitting)
+        const importanceSplitting splitting_;
+        //- The copies made in this step's particle loop, moved after it
+        //  (OpenFOAM's loop would miss copies appended after its last
+        //  particle)
+        DynamicList<colloidParticle*> pendingCopies_;
         //- Particle accounting over the case's history
         particleAccounting accounting_;
 
@@ -201,6 +209,10 @@ class colloidCloud
 
         //- Patch of the nearest wall of adsorbed particles read without one
         void findAdsorbedPatches();
+
+        //- Move the copies importance splitting made in this step to its
+        //  end (copies of copies too)
+        void moveCopies(colloidParticle::trackingData& td, const scalar dt);
 
         //- Set every particle's particle-particle colloidal force Fp
         //  (physics.md, Sphere-sphere forces) from the current positions
@@ -277,13 +289,33 @@ public:
             //- The generator of a particle's Brownian draws in sub-step
             //  subStep of this time step: seeded, as stepRandom, from a
             //  hash of seed, the time-step index, and the particle's
-            //  (origProc, origId) and sub-step (see brownianMotion)
+            //  (origProc, origId), branch (a copy's of importance splitting;
+            //  0 leaves the hash of an original particle as it was) and
+            //  sub-step (see brownianMotion)
             Random particleRandom
             (
                 const label origProc,
                 const label origId,
+                const label branch,
                 const label subStep
             ) const;
+            //- The branch of copy number copy (>= 1) of a particle split
+            //  after sub-step subStep of this time step: a hash of the step
+            //  and the particle's identity and branch, never 0
+            label copyBranch
+            (
+                const colloidParticle& p,
+                const label subStep,
+                const label copy
+            ) const;
+            //- The generator of a particle's Russian roulette after sub-step
+            //  subStep of this time step
+            Random rouletteRandom
+            (
+                const colloidParticle& p,
+                const label subStep
+            ) const;
+            const importanceSplitting& splitting() const { return splitting_; }
 
             //- The generator of the collision of the particles of global ids
             //  id1 < id2 (origProc in the high, origId in the low 32 bits)
@@ -355,6 +387,16 @@ public:
 
             void countExited() { accounting_.countExited(); }
 
+            //- A copy made by importance splitting in this step: it joins
+            //  the cloud and ends the step once the others have moved
+            void addCopy(colloidParticle* copy)
+            {
+                pendingCopies_.append(copy);
+                accounting_.countSplit(1, 0);
+            }
+            //- A particle removed by importance splitting's roulette
+            void countCulled() { accounting_.countSplit(0, 1); }
+
             //- A particle crossed several cells in a step: its Courant
             //  number |U| dt / V_cell^(1/3) (noted only then, so that the
             //  check costs nothing per particle)
@@ -363,10 +405,11 @@ public:
                 stepCourant_ = max(stepCourant_, Co);
             }
 
-            //- A particle of radius a adsorbed on mesh patch patchi
-            void countAdsorbed(const label patchi, const scalar a)
+            //- A particle of radius a and weight w adsorbed on mesh patch
+            //  patchi
+            void countAdsorbed(const label patchi, const scalar a, scalar w)
             {
-                deposition_.add(patchi, a);
+                deposition_.add(patchi, a, w);
             }
 
         // Evolution

@@ -305,7 +305,10 @@ void Foam::colloidParticle::brownianKick
     const wallHydrodynamicsModel::corrections& lambda = wall.lambda;
     const vector& n = wall.n;
 
-    Random rnd(cloud.particleRandom(origProc(), origId(), subStep_));
+    Random rnd
+    (
+        cloud.particleRandom(origProc(), origId(), branch_, subStep_)
+    );
     ++subStep_;
     vector Fb = cloud.brownian().force
     (
@@ -376,9 +379,11 @@ Foam::scalar Foam::colloidParticle::subStepFraction
         ),
         max(forces.minSeparation(), colloidalForces::defaultMinSeparation)
     );
+    scalar tauDrift = GREAT;
     if (un*tau > length)
     {
-        tau = length/un;
+        tauDrift = length/un;
+        tau = tauDrift;
     }
 
     // Stability of the explicit force where it grows with h: the map of
@@ -421,7 +426,19 @@ Foam::scalar Foam::colloidParticle::subStepFraction
         tau = min(tau, sqr(sigma)/(2*Dperp));
     }
 
-    return max(tau/trackTime, scalar(1)/cloud.maxSubSteps());
+    const scalar floor = trackTime/cloud.maxSubSteps();
+    if (cloud.brownian().active() && tauDrift < floor)
+    {
+        // A short kick (the last piece of a step, a sub-step cut by a
+        // contact) leaves the particle moving at up to its thermal speed
+        // sqrt(k_B T/m), which the drag relaxes within the relaxation
+        // time 1/Dn.  Followed for the floor dt/maxSubSteps instead, the
+        // position update (with the velocity at the sub-step's start) would
+        // carry it over nanometres, across a barrier in one sub-step.  The
+        // drift bound therefore holds down to one relaxation time.
+        return min(floor, max(tauDrift, 1/Dn))/trackTime;
+    }
+    return max(tau, floor)/trackTime;
 }
 
 
@@ -455,8 +472,50 @@ bool Foam::colloidParticle::bridgeCaptures
         return false;
     }
     // Its own stream: the kicks' draws are unchanged by the test
-    Random rnd(cloud.particleRandom(origProc(), origId(), -1 - subStep_));
+    Random rnd
+    (
+        cloud.particleRandom(origProc(), origId(), branch_, -1 - subStep_)
+    );
     return rnd.sample01<scalar>() < std::exp(-exponent);
+}
+
+
+bool Foam::colloidParticle::split(colloidCloud& cloud)
+{
+    const importanceSplitting& splitting = cloud.splitting();
+    const label now = splitting.level(h_);
+    if (now < level_ - 1 || (now == 0 && level_ > 0))
+    {
+        // Fallen by m levels, two or more or out of the first: survives with
+        // probability factor^-m, at weight w factor^m.  A fall of one level
+        // within them waits: a particle moving to and fro across a level
+        // would otherwise be split and culled at every crossing, which adds
+        // to the spread of the weights and nothing to the mean
+        const scalar gain = splitting.gain(level_ - now);
+        Random rnd(cloud.rouletteRandom(*this, subStep_));
+        if (rnd.sample01<scalar>()*gain >= 1)
+        {
+            cloud.countCulled();
+            return false;
+        }
+        weight_ *= gain;
+        level_ = now;
+    }
+    else if (now > level_)
+    {
+        // Risen by m levels: factor^m copies of weight w/factor^m, this one
+        // among them, each drawing its own kicks from here on
+        const label n = label(splitting.gain(now - level_) + 0.5);
+        weight_ /= n;
+        level_ = now;
+        for (label copy = 1; copy < n; ++copy)
+        {
+            colloidParticle* c = new colloidParticle(*this);
+            c->branch_ = cloud.copyBranch(*this, subStep_, copy);
+            cloud.addCopy(c);
+        }
+    }
+    return true;
 }
 
 
@@ -627,13 +686,18 @@ bool Foam::colloidParticle::move
             UbAfter_ = Zero;
             kickEnd_ = 0;
             stepFraction() = 1;
-            cloud.countAdsorbed(adsorbedPatch_, radius());
+            cloud.countAdsorbed(adsorbedPatch_, radius(), weight_);
             break;
         }
 
         if (contact)
         {
             collideWithWall(nw, cloud);
+        }
+
+        if (cloud.splitting().active() && kickEnd_ == 0 && !split(cloud))
+        {
+            td.keepParticle = false;
         }
     }
 

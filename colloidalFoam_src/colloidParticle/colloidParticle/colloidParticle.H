@@ -122,6 +122,14 @@ class colloidParticle
         selfInducedVelocity::modes selfModes_;
         vector selfImpulse_;
 
+        //- Importance splitting (physics.md, Importance splitting): the
+        //  statistical weight (1 without splitting), the level of the gap
+        //  at the end of the last step, and the branch of random draws
+        //  that tells a copy from its siblings (0: an original particle)
+        scalar weight_;
+        label level_;
+        label branch_;
+
 
     // Private Member Functions
 
@@ -195,6 +203,10 @@ class colloidParticle
         //- End the kick's sub-step: U_ keeps what remains of the kick
         inline void endKick();
 
+        //- physics.md, Importance splitting: split or roulette by the level
+        //  of the gap now (between two kicks); false: removed by the roulette
+        bool split(colloidCloud& cloud);
+
         //- Brownian bridge at an absorbing wall: a path that diffused from
         //  gap h0 to h1 over dt crossed the adsorption gap hA between its
         //  ends with probability exp(-(h0 - hA)(h1 - hA)/(D_perp dt))
@@ -229,6 +241,7 @@ class colloidParticle
 public:
 
     friend class Cloud<colloidParticle>;
+    friend class importanceSplitting;
 
     //- Data passed to the tracking functions
     class trackingData
@@ -320,6 +333,10 @@ public:
             inline bool adsorbed() const;
             inline label adsorbedPatch() const;
             inline label& adsorbedPatch();
+            //- Statistical weight (importance splitting; 1 without)
+            inline scalar weight() const;
+            //- Branch of the random draws (0: an original particle)
+            inline label branch() const;
 
             //- Mass [kg] for particle density rhop
             inline scalar mass(const scalar rhop) const;

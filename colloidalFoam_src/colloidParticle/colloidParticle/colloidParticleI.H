@@ -50,8 +50,23 @@ inline Foam::colloidParticle::colloidParticle
     wallSlope_(0),
     wallPatch_(notProbed),
     selfModes_(Zero),
-    selfImpulse_(Zero)
+    selfImpulse_(Zero),
+    weight_(1),
+    level_(0),
+    branch_(0)
 {}
+
+
+inline Foam::scalar Foam::colloidParticle::weight() const
+{
+    return weight_;
+}
+
+
+inline Foam::label Foam::colloidParticle::branch() const
+{
+    return branch_;
+}
 
 
 inline Foam::scalar Foam::colloidParticle::d() const

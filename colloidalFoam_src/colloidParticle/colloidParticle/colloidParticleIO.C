@@ -36,7 +36,10 @@ Foam::colloidParticle::colloidParticle
     wallSlope_(0),
     wallPatch_(notProbed),
     selfModes_(Zero),
-    selfImpulse_(Zero)
+    selfImpulse_(Zero),
+    weight_(1),
+    level_(0),
+    branch_(0)
 {
     if (readFields)
     {
@@ -44,7 +47,7 @@ Foam::colloidParticle::colloidParticle
         {
             is  >> d_ >> U_ >> h_ >> Fc_ >> Fp_ >> Ub_ >> UbAfter_ >> kickEnd_
                 >> adsorbed_ >> adsorbedPatch_ >> subStep_
-                >> selfModes_ >> selfImpulse_;
+                >> selfModes_ >> selfImpulse_ >> weight_ >> level_ >> branch_;
         }
         else
         {
@@ -81,6 +84,10 @@ void Foam::colloidParticle::readFields(Cloud<colloidParticle>& c)
         c.fieldIOobject("adsorbedPatch", optional),
         valid
     );
+    // Importance splitting's state, written while it is on
+    IOField<scalar> weight(c.fieldIOobject("weight", optional), valid);
+    IOField<label> level(c.fieldIOobject("level", optional), valid);
+    IOField<label> branch(c.fieldIOobject("branch", optional), valid);
 
     // A hand-edited field is checked as the scene is: a diameter must be a
     // finite number > 0 (the drag, the radius in h and every force divide by it)
@@ -108,6 +115,9 @@ void Foam::colloidParticle::readFields(Cloud<colloidParticle>& c)
         {
             p.adsorbedPatch_ = adsorbedPatch[i];
         }
+        if (weight.size() == c.size()) p.weight_ = weight[i];
+        if (level.size() == c.size()) p.level_ = level[i];
+        if (branch.size() == c.size()) p.branch_ = branch[i];
         ++i;
     }
 }
@@ -135,6 +145,10 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
         np
     );
 
+    IOField<scalar> weight(c.fieldIOobject("weight", IOobject::NO_READ), np);
+    IOField<label> level(c.fieldIOobject("level", IOobject::NO_READ), np);
+    IOField<label> branch(c.fieldIOobject("branch", IOobject::NO_READ), np);
+
     // The wall search reports no wall beyond a particle's reach:
     // the separation written is the exact one all the same
     const colloidCloud* cloud = dynamic_cast<const colloidCloud*>(&c);
@@ -159,6 +173,9 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
         Fp[i] = p.Fp_;
         adsorbed[i] = p.adsorbed_;
         adsorbedPatch[i] = p.adsorbedPatch_;
+        weight[i] = p.weight_;
+        level[i] = p.level_;
+        branch[i] = p.branch_;
         ++i;
     }
 
@@ -173,6 +190,12 @@ void Foam::colloidParticle::writeFields(const Cloud<colloidParticle>& c)
     }
     adsorbed.write(valid);
     adsorbedPatch.write(valid);
+    if (cloud && cloud->splitting().active())
+    {
+        weight.write(valid);
+        level.write(valid);
+        branch.write(valid);
+    }
 }
 
 
@@ -193,7 +216,10 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const colloidParticle& p)
             << token::SPACE << p.adsorbedPatch_
             << token::SPACE << p.subStep_
             << token::SPACE << p.selfModes_
-            << token::SPACE << p.selfImpulse_;
+            << token::SPACE << p.selfImpulse_
+            << token::SPACE << p.weight_
+            << token::SPACE << p.level_
+            << token::SPACE << p.branch_;
     }
     else
     {

@@ -44,13 +44,19 @@ Foam::particleAccounting::particleAccounting
     injectedBefore_(0),
     exitedBefore_(0),
     collisionsBefore_(0),
+    splitBefore_(0),
+    culledBefore_(0),
     injected_(0),
     exitedLocal_(0),
     collisionsLocal_(0),
+    splitLocal_(0),
+    culledLocal_(0),
     inDomain_(0),
     adsorbed_(0),
     exited_(0),
-    collisions_(0)
+    collisions_(0),
+    split_(0),
+    culled_(0)
 {}
 
 
@@ -74,18 +80,26 @@ void Foam::particleAccounting::start
         injectedBefore_ = dict.get<label>("injected");
         exitedBefore_ = dict.get<label>("exited");
         collisionsBefore_ = dict.getOrDefault<label>("collisions", 0);
+        splitBefore_ = dict.getOrDefault<label>("split", 0);
+        culledBefore_ = dict.getOrDefault<label>("culled", 0);
         exited_ = exitedBefore_;
         collisions_ = collisionsBefore_;
+        split_ = splitBefore_;
+        culled_ = culledBefore_;
 
-        if (initial_ + injectedBefore_ - exitedBefore_ != inDomain_)
+        const label accounted =
+            initial_ + injectedBefore_ + splitBefore_
+          - exitedBefore_ - culledBefore_;
+        if (accounted != inDomain_)
         {
             FatalIOErrorInFunction(dict)
                 << "the cloud " << cloudName_ << " of time "
                 << mesh_.time().timeName() << " has " << inDomain_
                 << " particles but " << dict.objectPath() << " accounts for"
                 << " initial " << initial_ << " + injected "
-                << injectedBefore_ << " - exited " << exitedBefore_ << " = "
-                << initial_ + injectedBefore_ - exitedBefore_
+                << injectedBefore_ << " + split " << splitBefore_
+                << " - exited " << exitedBefore_ << " - culled "
+                << culledBefore_ << " = " << accounted
                 << "; remove the file to start the accounting afresh"
                 << exit(FatalIOError);
         }
@@ -119,7 +133,9 @@ Foam::particleAccounting::localSums
         scalar(nParticles),
         scalar(nAdsorbed),
         scalar(exitedLocal_),
-        scalar(collisionsLocal_)
+        scalar(collisionsLocal_),
+        scalar(splitLocal_),
+        scalar(culledLocal_)
     });
 }
 
@@ -130,20 +146,24 @@ void Foam::particleAccounting::setSums(const scalar* sums)
     adsorbed_ = label(sums[1] + 0.5);
     exited_ = exitedBefore_ + label(sums[2] + 0.5);
     collisions_ = collisionsBefore_ + label(sums[3] + 0.5);
+    split_ = splitBefore_ + label(sums[4] + 0.5);
+    culled_ = culledBefore_ + label(sums[5] + 0.5);
 }
 
 
 void Foam::particleAccounting::check(const word& when) const
 {
-    if (initial() + injected() != inDomain() + exited())
+    if (initial() + injected() + split() != inDomain() + exited() + culled())
     {
         FatalErrorInFunction
             << "particle accounting of cloud " << cloudName_ << " fails at "
             << when << " (time " << mesh_.time().timeName() << "): initial "
-            << initial() << " + injected " << injected() << " = "
-            << initial() + injected() << ", but in domain " << inDomain()
-            << " (adsorbed " << adsorbed() << ") + exited " << exited()
-            << " = " << inDomain() + exited() << "; particles were lost"
+            << initial() << " + injected " << injected() << " + split "
+            << split() << " = " << initial() + injected() + split()
+            << ", but in domain " << inDomain() << " (adsorbed "
+            << adsorbed() << ") + exited " << exited() << " + culled "
+            << culled() << " = " << inDomain() + exited() + culled()
+            << "; particles were lost"
             << exit(FatalError);
     }
 }
@@ -153,7 +173,12 @@ void Foam::particleAccounting::write() const
 {
     Info<< "Particle accounting: initial " << initial() << " + injected "
         << injected() << " = in domain " << inDomain() << " (adsorbed "
-        << adsorbed() << ") + exited " << exited() << nl;
+        << adsorbed() << ") + exited " << exited();
+    if (split() || culled())
+    {
+        Info<< "; split " << split() << ", culled " << culled();
+    }
+    Info<< nl;
 
     IOdictionary dict(io(mesh_.time().timeName(), IOobject::NO_READ));
 
@@ -163,6 +188,8 @@ void Foam::particleAccounting::write() const
     dict.add("inDomain", inDomain());
     dict.add("adsorbed", adsorbed());
     dict.add("collisions", collisions());
+    dict.add("split", split());
+    dict.add("culled", culled());
 
     dict.regIOobject::writeObject
     (

@@ -6,11 +6,13 @@ Description
     Particle accounting of a cloud over the whole history of a case.  The
     identity
 
-        initial + injected = inDomain + exited
+        initial + injected + split = inDomain + exited + culled
 
     holds at all times, where inDomain counts every particle of the cloud,
     adsorbed ones included (they stay in the domain, immobile), and initial
-    is the cloud the case started with.  check() raises a FatalError when it
+    is the cloud the case started with; split counts the copies importance
+    splitting made and culled the ones its roulette removed (physics.md,
+    Importance splitting; both 0 without it).  check() raises a FatalError when it
     fails; the cloud checks it every time step and every write.
 
     The totals are written with each time to
@@ -44,6 +46,8 @@ class particleAccounting
         label injectedBefore_;
         label exitedBefore_;
         label collisionsBefore_;
+        label splitBefore_;
+        label culledBefore_;
 
         //- This run: injected on all processors (the same on each)
         label injected_;
@@ -51,12 +55,16 @@ class particleAccounting
         //- This run, this processor
         label exitedLocal_;
         label collisionsLocal_;
+        label splitLocal_;
+        label culledLocal_;
 
         //- All processors, as of the last update()
         label inDomain_;
         label adsorbed_;
         label exited_;
         label collisions_;
+        label split_;
+        label culled_;
 
 
     // Private Member Functions
@@ -92,13 +100,21 @@ public:
             //- Collisions on this processor
             void countCollisions(const label n) { collisionsLocal_ += n; }
 
+            //- Copies made and removed by importance splitting on this
+            //  processor
+            void countSplit(const label split, const label culled)
+            {
+                splitLocal_ += split;
+                culledLocal_ += culled;
+            }
+
             //- Gather the totals of all processors from this processor's
             //  particle and adsorbed-particle counts
             void update(const label nParticles, const label nAdsorbed);
 
             //- This processor's counts to be summed over the processors
             //  (update() in two halves, for one reduction with others)
-            static constexpr label nSums = 4;
+            static constexpr label nSums = 6;
             FixedList<scalar, nSums> localSums
             (
                 const label nParticles,
@@ -116,8 +132,11 @@ public:
             label exited() const { return exited_; }
             label adsorbed() const { return adsorbed_; }
             label collisions() const { return collisions_; }
+            label split() const { return split_; }
+            label culled() const { return culled_; }
 
-        //- FatalError unless initial + injected = inDomain + exited
+        //- FatalError unless initial + injected + split
+        //  = inDomain + exited + culled
         void check(const word& when) const;
 
         //- Write the totals for the current time

@@ -52,21 +52,26 @@ void Foam::depositionTable::recount(const Cloud<colloidParticle>& cloud)
     {
         if (p.adsorbed())
         {
-            add(p.adsorbedPatch(), p.radius());
+            add(p.adsorbedPatch(), p.radius(), p.weight());
         }
     }
 }
 
 
-void Foam::depositionTable::add(const label patchi, const scalar a)
+void Foam::depositionTable::add
+(
+    const label patchi,
+    const scalar a,
+    const scalar w
+)
 {
     ++localAdsorbed_;
     const label col =
         patchi >= 0 && patchi < column_.size() ? column_[patchi] : -1;
     if (col >= 0)
     {
-        localCounts_[col] += 1;
-        localAreas_[col] += constant::mathematical::pi*sqr(a);
+        localCounts_[col] += w;
+        localAreas_[col] += w*constant::mathematical::pi*sqr(a);
     }
 }
 
@@ -98,7 +103,13 @@ void Foam::depositionTable::setSums(const scalar* sums)
     const label n = counts_.size();
     forAll(counts_, i)
     {
-        counts_[i] = label(sums[i] + 0.5);
+        // Whole particles without splitting: rounded off the sum's
+        // round-off
+        counts_[i] = sums[i];
+        if (mag(sums[i] - std::round(sums[i])) < 1e-9*max(1, mag(sums[i])))
+        {
+            counts_[i] = std::round(sums[i]);
+        }
         coverage_[i] = areas_[i] > 0 ? sums[n + i]/areas_[i] : 0;
     }
 }

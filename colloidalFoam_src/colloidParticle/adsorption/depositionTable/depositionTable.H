@@ -60,8 +60,9 @@ class depositionTable
         scalarField localAreas_;
         label localAdsorbed_;
 
-        //- Adsorbed particles per wall patch (all processors)
-        labelList counts_;
+        //- Adsorbed particles per wall patch (all processors), weighted
+        //  (physics.md, Importance splitting; 1 each without)
+        scalarField counts_;
 
         //- Surface coverage per wall patch
         scalarField coverage_;
@@ -80,14 +81,15 @@ public:
     // Member Functions
 
         const labelList& wallPatches() const { return wallPatches_; }
-        const labelList& counts() const { return counts_; }
+        const scalarField& counts() const { return counts_; }
         const scalarField& coverage() const { return coverage_; }
 
         //- Count the adsorbed particles of the cloud afresh
         void recount(const Cloud<colloidParticle>& cloud);
 
-        //- A particle of radius a adsorbed on mesh patch patchi
-        void add(const label patchi, const scalar a);
+        //- A particle of radius a and weight w adsorbed on mesh patch
+        //  patchi
+        void add(const label patchi, const scalar a, const scalar w);
 
         //- Adsorbed particles on this processor
         label localAdsorbed() const { return localAdsorbed_; }
