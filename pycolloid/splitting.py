@@ -76,12 +76,12 @@ def weighted_count(ancestors: np.ndarray, weights: np.ndarray | None = None) -> 
                          len(per_ancestor))
 
 
-def committor(scene: Scene, h: np.ndarray) -> np.ndarray:
+def committor(scene: Scene, h: np.ndarray, radius: float | None = None) -> np.ndarray:
     """Probability that a particle at gap h reaches the sink H0·a before the bottom of the secondary minimum.
 
     One-dimensional normal diffusion in the DLVO energy V with D⊥ = D∞/λ⊥ (the scene's wall hydrodynamics):
     q(h) = ∫_h^{h_w} e^{V/kT} λ⊥ ds / ∫_{H0 a}^{h_w} e^{V/kT} λ⊥ ds, h_w the well's gap (docs/physics.md,
-    Importance splitting).  Gaps beyond the well: 0.
+    Importance splitting).  Gaps beyond the well: 0.  radius: the particles' (default: the injected ones').
     """
     from pycolloid.physics.constants import K_B
     from pycolloid.physics.deposition import scene_radius, scene_surface
@@ -90,7 +90,7 @@ def committor(scene: Scene, h: np.ndarray) -> np.ndarray:
     from pycolloid.physics.wall_hydrodynamics import wall_drag_normal
 
     ph = scene.physics
-    a = scene_radius(scene)
+    a = radius or scene_radius(scene)
     surface = scene_surface(scene)
     top = energy_barrier(ph.van_der_waals, ph.double_layer, a, surface)
     well = secondary_minimum(ph.van_der_waals, ph.double_layer, a, surface)
@@ -105,7 +105,7 @@ def committor(scene: Scene, h: np.ndarray) -> np.ndarray:
     return np.interp(np.asarray(h, dtype=float), s, q, left=1.0, right=0.0)
 
 
-def barrier_levels(scene: Scene, gain: float, factor: int = 4) -> Levels | None:
+def barrier_levels(scene: Scene, gain: float, factor: int = 4, radius: float | None = None) -> Levels | None:
     """Levels for the scene's particle-wall energy barrier that multiply a crossing particle about `gain` times.
 
     The k-th level from the barrier lies where the committor (:func:`committor`) is factor^-k: a copy at
@@ -114,20 +114,20 @@ def barrier_levels(scene: Scene, gain: float, factor: int = 4) -> Levels | None:
     a probability of about 1/factor (not nearly surely: copies of one particle that all cross only add
     to the spread).  count = ceil(log_factor gain) levels, fewer if the well comes first; the solver's
     levels are evenly spaced in h from the outermost to the innermost.  None without a barrier or for
-    gain <= 1.
+    gain <= 1.  radius: the particles' (default: the injected ones').
     """
     from pycolloid.physics.deposition import scene_radius, scene_surface
     from pycolloid.physics.equilibrium import energy_barrier, secondary_minimum
 
     ph = scene.physics
-    a = scene_radius(scene)
+    a = radius or scene_radius(scene)
     surface = scene_surface(scene)
     top = energy_barrier(ph.van_der_waals, ph.double_layer, a, surface)
     well = secondary_minimum(ph.van_der_waals, ph.double_layer, a, surface)
     if top is None or well is None or gain <= 1:
         return None
     h = np.linspace(top[1], well[1], 4001)
-    q = committor(scene, h)  # falls from about 1/2 at the top to 0 at the well
+    q = committor(scene, h, a)  # falls from about 1/2 at the top to 0 at the well
     count = max(1, math.ceil(math.log(gain) / math.log(factor) - 1e-9))
     gaps = []
     for k in range(1, count + 1):
