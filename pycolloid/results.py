@@ -98,6 +98,12 @@ class Particles:
         return int(self.d.shape[0])
 
     @property
+    def weight(self) -> np.ndarray:
+        """(N,) statistical weights: importance splitting's (docs/physics.md, Importance splitting), else 1."""
+        w = self.extra.get("weight")
+        return np.ones(len(self.d)) if w is None else np.asarray(w, dtype=float)
+
+    @property
     def particle_id(self) -> np.ndarray:
         """(N, 2) int64 rows ``(origProcId, origId)``: a particle's name across times and ranks."""
         return np.column_stack([self.origProcId, self.origId])

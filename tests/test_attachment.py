@@ -50,13 +50,16 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
         assert p.t0 % s.write_interval == pytest.approx(0.0, abs=1e-9)
         expected = p.theory["continuum"] * attachment.stretch(p.scene).area * window
         alpha = p.theory["continuum"] / fav[p.wall]
+        # A weighted count (importance splitting, below splitting_below) has splitting_variance of Poisson's
+        variance = s.splitting_variance if p.splitting else 1.0
+        assert bool(p.splitting) == (alpha < s.splitting_below) and bool(p.splitting) == p.scene.physics.splitting
         if window < s.max_window:  # the window reaches the target error at the expected rate
             target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
-            assert 1 / math.sqrt(expected) <= target * (1 + 1e-9)
+            assert math.sqrt(variance / expected) <= target * (1 + 1e-9)
             # ... and is the shortest that does: two writes fewer miss it (or hit the minimum window)
             shorter = window - 2 * s.write_interval
             if shorter >= s.min_window:
-                assert 1 / math.sqrt(expected * shorter / window) > target
+                assert math.sqrt(variance / (expected * shorter / window)) > target
             checked += 1
     assert checked >= len(points) // 2  # most windows are sized by their error, not by the cap
 

@@ -96,6 +96,7 @@ from pycolloid.errors import PycolloidError
 from pycolloid.physics import deposition as dep
 from pycolloid.results import load_case
 from pycolloid.scene import Scene
+from pycolloid.splitting import WeightedCount, barrier_levels, weighted_count
 from pycolloid.study import load_study, particle_steps, plan_study
 from pycolloid.verify.common import (
     CaseJob,
@@ -108,7 +109,7 @@ from pycolloid.verify.common import (
     fmt,
     run_cases,
 )
-from pycolloid.verify.leveque import new_captures, poisson_error
+from pycolloid.verify.leveque import new_capture_mask
 
 NAME = "attachment"
 TITLE = "Attachment efficiency against ionic strength: simulated, continuum and Ruckenstein–Prieve"
@@ -150,6 +151,12 @@ class Settings:
     max_window: float
     plain: dict[str, float]
     full: bool
+    #: Importance splitting where the continuum alpha is below splitting_below (0: never), its levels multiplying a
+    #: crossing particle about splitting_gain times; splitting_variance: the variance of a weighted count per
+    #: expected capture, as a share of Poisson's, which sizes the window
+    splitting_below: float = 0.0
+    splitting_gain: float = 1024.0
+    splitting_variance: float = 1.0
 
 
 def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
@@ -181,7 +188,9 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
         write_interval=float(quick["write_interval"] if not full else table["write_interval"]),
         target_error=float(table["target_error"]), target_error_low=float(table["target_error_low"]),
         min_window=window or float(table["min_window"]), max_window=window or float(table["max_window"]),
-        plain=plain, full=full)
+        plain=plain, full=full, splitting_below=float((quick if not full else table).get("splitting_below", 0.0)),
+        splitting_gain=float(table.get("splitting_gain", 1024.0)),
+        splitting_variance=float(table.get("splitting_variance", 1.0)))
 
 
 def wall_of(gravity: list[float]) -> str:
@@ -356,10 +365,13 @@ class Point:
     t0: float
     end: float
     theory: dict[str, float]
-    captures: int = 0
-    halves: tuple[int, int] = (0, 0)
+    captures: float = 0.0  #: weighted (1 each without splitting)
+    captures_error: float = math.inf  #: its standard error (clustered by ancestor; Poisson's sqrt(N) without splitting)
+    events: int = 0  #: captured particles (copies counted one by one)
+    halves: tuple[WeightedCount, WeightedCount] = (WeightedCount(0, 0, 0, 0), WeightedCount(0, 0, 0, 0))
     flux: float = math.nan
-    other_wall: int = 0  #: captures on the wall without a supply layer (expected 0)
+    other_wall: float = 0.0  #: captures on the wall without a supply layer (expected 0)
+    splitting: str = ""  #: the levels, when split
     wall_time: float = math.nan
     cpu_time: float = math.nan  #: the solver's own ExecutionTime (a shared machine's wall time runs longer)
     particle_steps: int = 0
@@ -376,22 +388,25 @@ class Point:
 
     @property
     def error(self) -> float:
-        return float(poisson_error(self.captures))
+        """Relative standard error of the captures."""
+        return self.captures_error / self.captures if self.captures > 0 else math.inf
 
     @property
     def steady_z(self) -> float:
-        n1, n2 = self.halves
-        return abs(n1 - n2) / math.sqrt(n1 + n2) if n1 + n2 > 0 else math.inf
+        a, b = self.halves
+        sigma = math.hypot(a.error, b.error)
+        return abs(a.total - b.total) / sigma if sigma > 0 else math.inf
 
     @property
     def steady(self) -> bool:
         return self.steady_z <= SIGMAS and self.window > 0
 
 
-def _window(expected_rate: float, alpha: float, s: Settings) -> float:
-    """Counting window [s]: enough for the target error at the expected capture rate, in whole write pairs."""
+def _window(expected_rate: float, alpha: float, s: Settings, variance: float = 1.0) -> float:
+    """Counting window [s]: enough for the target error at the expected capture rate, in whole write pairs;
+    variance: a weighted count's per expected capture, as a share of Poisson's."""
     target = s.target_error if alpha >= ALPHA_PRECISE else s.target_error_low
-    need = 1.0 / (target**2 * max(expected_rate, 1e-300))
+    need = variance / (target**2 * max(expected_rate, 1e-300))
     pair = 2 * s.write_interval
     w = min(max(need, s.min_window), s.max_window)
     return pair * math.ceil(w / pair - 1e-9)
@@ -413,7 +428,15 @@ def plan(s: Settings) -> list[Point]:
     st = stretch(points[0].scene)
     for p in points:
         alpha = p.theory["continuum"] / favourable[p.wall]["continuum"]
-        p.end = p.t0 + _window(p.theory["continuum"] * st.area, alpha, s)
+        variance = 1.0
+        levels = barrier_levels(p.scene, s.splitting_gain) if alpha < s.splitting_below else None
+        if levels is not None:
+            p.data["physics"].update(levels.physics_keys())
+            p.scene = Scene.from_dict(p.data, source=p.scene.source)
+            p.splitting = (f"{levels.count} levels, h = {levels.outer * 1e9:.2f}–{levels.inner * 1e9:.2f} nm, "
+                           f"factor {levels.factor}")
+            variance = s.splitting_variance
+        p.end = p.t0 + _window(p.theory["continuum"] * st.area, alpha, s, variance)
         for key, value in (("run.end_time", p.end), ("injection.end", p.end), ("run.write_interval", s.write_interval)):
             *parents, last = key.split(".")
             table = p.data
@@ -471,17 +494,19 @@ def measure(point: Point, case_dir: Path, wall: str = "bottom") -> None:
         return
     gap = point.scene.geometry.lengths[1]
     st = stretch(point.scene)
-    frames = [adsorbed_positions(res.at(t)) for t in need]
+    frames = [res.at(t).take(res.at(t).adsorbed) for t in need]
 
-    def count(before: np.ndarray, after: np.ndarray, on: str) -> int:
-        new = new_captures(before, after)
-        side = new[:, 1] < gap / 2 if on == "bottom" else new[:, 1] > gap / 2
-        inside = (new[:, 0] >= st.x_lo) & (new[:, 0] < st.x_hi)
-        return int(np.count_nonzero(side & inside))
+    def count(before: Any, after: Any, on: str) -> WeightedCount:
+        new = after.take(new_capture_mask(before.positions, after.positions))
+        x, y = new.positions[:, 0], new.positions[:, 1]
+        side = y < gap / 2 if on == "bottom" else y > gap / 2
+        keep = side & (x >= st.x_lo) & (x < st.x_hi)
+        return weighted_count(new.key[keep], new.weight[keep])
 
-    point.captures = count(frames[0], frames[2], wall)
+    whole = count(frames[0], frames[2], wall)
+    point.captures, point.captures_error, point.events = whole.total, whole.error, whole.events
     point.halves = (count(frames[0], frames[1], wall), count(frames[1], frames[2], wall))
-    point.other_wall = count(frames[0], frames[2], "top" if wall == "bottom" else "bottom")
+    point.other_wall = count(frames[0], frames[2], "top" if wall == "bottom" else "bottom").total
     point.flux = point.captures / (st.area * point.window)
     point.ok = True
 
@@ -553,7 +578,14 @@ def _alpha_of(p: Point, fav: dict[str, Point]) -> tuple[float, float]:
         return math.nan, math.inf
     if p is f:
         return 1.0, 0.0  # by definition
-    return p.flux / f.flux, math.sqrt(float(poisson_error(p.captures)) ** 2 + float(poisson_error(f.captures)) ** 2)
+    return p.flux / f.flux, math.hypot(p.error, f.error)
+
+
+def _captures_text(p: Point) -> str:
+    """The count, or a weighted count with its error and events."""
+    if not p.splitting:
+        return f"{p.captures:.0f}"
+    return f"{p.captures:.4g} ± {p.captures_error:.2g} ({p.events} events)"
 
 
 def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
@@ -572,6 +604,7 @@ def _design(result: ExperimentResult, s: Settings, points: list[Point]) -> None:
         ["compared stretch", f"x = {st.x_lo * 1e3:.3g}–{st.x_hi * 1e3:.3g} mm (middle 80 % downstream of the injection)"],
         ["time step", f"dt = {scene.run.dt:g} s, near-wall sub-stepping {'on' if scene.physics.sub_stepping else 'off'}"],
         ["window", _window_text(s, points)],
+        ["importance splitting", "; ".join(f"{p.name}: {p.splitting}" for p in points if p.splitting) or "none"],
     ]
     result.tables.append(Table("Design", ["quantity", "value"], rows))
     # The supply layer misses at most SUPPLY_SHARE_MAX of each wall's deposition; the mirror holds
@@ -608,20 +641,24 @@ def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict
     for c in s.concentrations:
         b = barriers[c]
         for wall in WALLS:
-            p = next(q for q in points if q.concentration == c and q.wall == wall)
+            p = next((q for q in points if q.concentration == c and q.wall == wall), None)
+            if p is None:  # a subset of the sweep (``setup``) without this wall
+                continue
             f = fav[wall]
             alpha, err = _alpha_of(p, fav)
             a_cont = p.theory["continuum"] / f.theory["continuum"]
             a_rp = p.theory["ruckenstein_prieve"] / f.theory["ruckenstein_prieve"]
             dev = alpha / a_cont - 1 if math.isfinite(alpha) else math.nan
             rows.append([f"{c:g}", wall, "—" if b.barrier_kT is None else f"{b.barrier_kT:.2f}",
-                         "—" if b.position is None else f"{b.position * 1e9:.2f}", p.captures,
+                         "—" if b.position is None else f"{b.position * 1e9:.2f}", _captures_text(p),
                          fmt(p.flux, 4), fmt(p.theory["continuum"], 4),
                          f"{fmt(alpha, 4)} ± {fmt(alpha * err, 2)}" if math.isfinite(alpha) else p.note or "—",
                          fmt(a_cont, 4), f"{dev:+.1%}" if math.isfinite(dev) else "—", fmt(a_rp, 4),
                          f"{a_rp / a_cont - 1:+.1%}", "yes" if p.steady else f"NO ({p.steady_z:.1f} σ)"])
             data.append({"concentration": c, "wall": wall, "barrier_kT": b.barrier_kT, "barrier_position": b.position,
-                         "debye_length": b.debye_length, "captures": p.captures, "halves": list(p.halves),
+                         "debye_length": b.debye_length, "captures": p.captures, "captures_error": p.captures_error,
+                         "events": p.events, "splitting": p.splitting,
+                         "halves": [[h.total, h.error] for h in p.halves],
                          "window": [p.t0, p.end], "flux": p.flux, "alpha": alpha, "alpha_error": err,
                          "alpha_continuum": a_cont, "alpha_rp": a_rp, "theory": p.theory, "steady_z": p.steady_z,
                          "other_wall": p.other_wall, "wall_time": p.wall_time, "particle_steps": p.particle_steps})
@@ -630,7 +667,7 @@ def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict
                 e = p.flux / p.theory["continuum"] - 1 if p.ok else math.inf
                 result.check(f"{wall} wall, {c:g} M: flux against the continuum solution", abs(e) <= tol,
                              f"{e:+.2%}", f"<= max({FAVOURABLE_TOLERANCE:.0%}, {SIGMAS:g} σ = {SIGMAS * p.error:.1%})",
-                             f"{p.captures} captures; Lévêque {p.theory['leveque']:.4g}, continuum "
+                             f"{_captures_text(p)} captures; Lévêque {p.theory['leveque']:.4g}, continuum "
                              f"{p.theory['continuum']:.4g} 1/(m² s)")
             else:
                 if a_cont >= ALPHA_COMPARED:
@@ -641,9 +678,11 @@ def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict
                                  f"α = {fmt(alpha, 4)} ± {fmt(alpha * err, 2)}, continuum {a_cont:.4g}")
                 if a_cont >= ALPHA_PRECISE:
                     result.check(f"{wall} wall, {c:g} M: standard error of α", err <= MAX_ERROR, f"{err:.1%}",
-                                 f"<= {MAX_ERROR:.0%}", f"{p.captures} and {f.captures} captures", required=s.full)
+                                 f"<= {MAX_ERROR:.0%}", f"{_captures_text(p)} and {_captures_text(f)} captures",
+                                 required=s.full)
             result.check(f"{wall} wall, {c:g} M: steady capture rate (two halves of the window)", p.steady,
-                         f"{p.halves[0]} and {p.halves[1]} ({p.steady_z:.2f} σ)", f"within {SIGMAS:g} σ",
+                         f"{p.halves[0].total:.4g} and {p.halves[1].total:.4g} ({p.steady_z:.2f} σ)",
+                         f"within {SIGMAS:g} σ",
                          f"window {p.t0:g}–{p.end:g} s", required=False)
     result.data["points"] = data
     result.tables.append(Table(
@@ -652,7 +691,8 @@ def _alpha(result: ExperimentResult, s: Settings, points: list[Point], fav: dict
          "α simulated", "α continuum", "sim./cont. − 1", "α Ruckenstein–Prieve", "RP/cont. − 1", "steady"],
         rows,
         "Flux: captures on the middle 80 % of the wall downstream of the injection over area × window. α = flux / "
-        f"flux at {s.favourable:g} M of the same wall, ± its standard error sqrt(1/N + 1/N_fav). Barrier: the height "
+        f"flux at {s.favourable:g} M of the same wall, ± its standard error (relative: the two counts' combined; a count "
+        "with splitting is weighted, its error clustered by ancestor, and the events are in brackets). Barrier: the height "
         "(kT) and gap of the wall energy's maximum (negative: below zero, no barrier). Steady: the two halves of the "
         "window catch the same within 3 σ."))
     rp = [abs(d["alpha_rp"] / d["alpha_continuum"] - 1) for d in data if d["alpha_continuum"] < 0.9]
@@ -669,7 +709,7 @@ def _costs(result: ExperimentResult, points: list[Point], plains: list[Point]) -
         wall += p.wall_time if math.isfinite(p.wall_time) else 0.0
         cpu += p.cpu_time if math.isfinite(p.cpu_time) else 0.0
         per = p.cpu_time / p.particle_steps * 1e6 if p.particle_steps else math.nan
-        rows.append([p.name if p in points else f"plain c{p.concentration:g} (both walls)", fmt(p.end, 4), p.captures,
+        rows.append([p.name if p in points else f"plain c{p.concentration:g} (both walls)", fmt(p.end, 4), _captures_text(p),
                      fmt(p.wall_time, 4), fmt(p.cpu_time, 4), f"{p.particle_steps:.3g}", fmt(per, 3),
                      fmt(p.cpu_time / p.end, 3), fmt(p.cpu_time / p.captures, 3) if p.captures else "—"])
     result.tables.append(Table(
@@ -694,7 +734,8 @@ def _unbiased(result: ExperimentResult, fav: dict[str, Point], plain: dict[str, 
             continue
         diff = a.flux / b.flux - 1
         sigma = math.sqrt(a.error**2 + b.error**2)
-        rows.append([wall, a.captures, fmt(a.flux, 4), b.captures, fmt(b.flux, 4), f"{diff:+.2%}", f"{sigma:.1%}"])
+        rows.append([wall, _captures_text(a), fmt(a.flux, 4), _captures_text(b), fmt(b.flux, 4), f"{diff:+.2%}",
+                     f"{sigma:.1%}"])
         result.check(f"unbiased: {wall} wall at {a.concentration:g} M, accelerated against plain", abs(diff) <= SIGMAS * sigma,
                      f"{diff:+.2%} ({abs(diff) / sigma:.2f} σ)", f"within {SIGMAS:g} combined standard errors "
                      f"({SIGMAS * sigma:.1%})", f"plain: whole gap, dt = {b.scene.run.dt:g} s, W = "

@@ -291,13 +291,18 @@ def continuum_deposited(x: Any, *, D: float, gap: float, mean_velocity: float, r
 # --------------------------------------------------------------------------
 
 
-def new_captures(before: np.ndarray, after: np.ndarray) -> np.ndarray:
-    """Rows of ``after`` (adsorbed positions, N x 3) that are not in ``before`` (adsorbed particles do not move)."""
+def new_capture_mask(before: np.ndarray, after: np.ndarray) -> np.ndarray:
+    """Which rows of ``after`` (adsorbed positions, N x 3) are not in ``before`` (adsorbed particles do not move)."""
     before = np.ascontiguousarray(before, dtype=float).reshape(-1, 3)
     after = np.ascontiguousarray(after, dtype=float).reshape(-1, 3)
     seen = {row.tobytes() for row in before}
-    keep = np.fromiter((row.tobytes() not in seen for row in after), dtype=bool, count=len(after))
-    return after[keep]
+    return np.fromiter((row.tobytes() not in seen for row in after), dtype=bool, count=len(after))
+
+
+def new_captures(before: np.ndarray, after: np.ndarray) -> np.ndarray:
+    """Rows of ``after`` (adsorbed positions, N x 3) that are not in ``before``."""
+    after = np.ascontiguousarray(after, dtype=float).reshape(-1, 3)
+    return after[new_capture_mask(before, after)]
 
 
 def poisson_error(counts: Any) -> np.ndarray:
