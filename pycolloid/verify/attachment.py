@@ -157,6 +157,8 @@ class Settings:
     splitting_below: float = 0.0
     splitting_gain: float = 1024.0
     splitting_variance: float = 1.0
+    #: The concentration whose bottom-wall point also runs without splitting, to check it is unbiased (0: none)
+    splitting_check: float = 0.0
 
 
 def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
@@ -190,7 +192,8 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
         min_window=window or float(table["min_window"]), max_window=window or float(table["max_window"]),
         plain=plain, full=full, splitting_below=float((quick if not full else table).get("splitting_below", 0.0)),
         splitting_gain=float(table.get("splitting_gain", 1024.0)),
-        splitting_variance=float(table.get("splitting_variance", 1.0)))
+        splitting_variance=float(table.get("splitting_variance", 1.0)),
+        splitting_check=float(table.get("splitting_check", 0.0)) if full else 0.0)
 
 
 def wall_of(gravity: list[float]) -> str:
@@ -446,6 +449,16 @@ def plan(s: Settings) -> list[Point]:
     return points
 
 
+def unsplit_point(split: Point) -> Point:
+    """The same point without importance splitting (the same window)."""
+    import copy
+
+    data = copy.deepcopy(split.data)
+    for key in ("splitting", "splitting_outer", "splitting_inner", "splitting_levels", "splitting_factor"):
+        data["physics"].pop(key, None)
+    return replace(split, scene=Scene.from_dict(data, source=split.scene.source), data=data, splitting="")
+
+
 def plain_point(s: Settings, accelerated: Point) -> Point:
     """The plain set-up at the accelerated point's concentration: whole-gap injection, small dt, narrower."""
     import copy
@@ -530,6 +543,11 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     jobs = {p.name: (p, CaseJob(p.name, p.data, root / p.name)) for p in points}
     if plain is not None:
         jobs["plain"] = (plain, CaseJob(f"plain_c{s.favourable:g}", plain.data, root / f"plain_c{s.favourable:g}"))
+    split = next((p for p in points if p.splitting and p.wall == "bottom"
+                  and math.isclose(p.concentration, s.splitting_check)), None)
+    unsplit = unsplit_point(split) if split is not None else None
+    if unsplit is not None:
+        jobs["unsplit"] = (unsplit, CaseJob(f"unsplit_{unsplit.name}", unsplit.data, root / f"unsplit_{unsplit.name}"))
     # The longest first (steps, weighted by the expected cost of a barrier): the cores stay busy to the end
     order = sorted((j for _, j in jobs.values()), key=lambda j: -float(j.scene["run"]["end_time"]) / float(
         j.scene["run"]["dt"]))
@@ -545,7 +563,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         p.particle_steps = particle_steps(j.case_dir)[1]
         p.cpu_time = solver_cpu_time(j.case_dir)
         if key != "plain":
-            measure(p, j.case_dir)
+            measure(p, j.case_dir)  # the unsplit point too: its bottom wall
     plains: dict[str, Point] = {}
     if plain is not None:
         plains = {w: replace(plain, wall=w) for w in WALLS}
@@ -555,9 +573,11 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
 
     _design(result, s, points)
     _alpha(result, s, points, fav)
-    _costs(result, points, list(plains.values())[:1])
+    _costs(result, points, list(plains.values())[:1] + ([unsplit] if unsplit is not None else []))
     if plains:
         _unbiased(result, fav, plains)
+    if split is not None and unsplit is not None:
+        _split_unbiased(result, split, unsplit)
     else:
         result.notes.append("The quick variant has no plain run; the full one compares the accelerated set-up "
                             f"with a plain run (whole gap, dt = {float(s.plain['dt']):g} s) at {s.favourable:g} M.")
@@ -747,6 +767,26 @@ def _unbiased(result: ExperimentResult, fav: dict[str, Point], plain: dict[str, 
                                                                            "accelerated/plain − 1", "combined σ"],
                                rows, "Accelerated: supply layer, dt = 5 ms, one wall per run (mirror); plain: "
                                      "injection over the whole gap, both walls in one run, small dt."))
+
+
+def _split_unbiased(result: ExperimentResult, split: Point, unsplit: Point) -> None:
+    """Importance splitting against the same point without it: the fluxes agree within 3 combined errors."""
+    ok = split.ok and unsplit.ok and split.captures > 0 and unsplit.captures > 0
+    diff = split.flux / unsplit.flux - 1 if ok else math.nan
+    sigma = math.hypot(split.error, unsplit.error) if ok else math.nan
+    result.check(f"unbiased: importance splitting at {split.concentration:g} M (bottom wall) against no splitting",
+                 ok and abs(diff) <= SIGMAS * sigma, f"{diff:+.2%} ({abs(diff) / sigma:.2f} σ)" if ok else "not measured",
+                 f"within {SIGMAS:g} combined standard errors", f"split {_captures_text(split)}, CPU "
+                 f"{split.cpu_time:.0f} s; unsplit {_captures_text(unsplit)}, CPU {unsplit.cpu_time:.0f} s")
+    result.data["splitting_check"] = {"concentration": split.concentration, "split": [split.captures, split.captures_error],
+                                      "unsplit": [unsplit.captures, unsplit.captures_error], "difference": diff,
+                                      "sigma": sigma, "cpu": [split.cpu_time, unsplit.cpu_time]}
+    if ok:
+        # The efficiency: the inverse of (relative variance x CPU time), split over unsplit
+        gain = (unsplit.error**2 * unsplit.cpu_time) / (split.error**2 * split.cpu_time)
+        result.notes.append(f"Importance splitting at {split.concentration:g} M: {diff:+.1%} ± {sigma:.1%} against the "
+                            f"same window without it; {gain:.1f}× the statistical efficiency (1/(relative variance × "
+                            "CPU time)).")
 
 
 def _plot(points: list[Point], fav: dict[str, Point], curve_c: np.ndarray, curve: dict[str, np.ndarray],
