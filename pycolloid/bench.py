@@ -697,10 +697,10 @@ def long_deposition(n_procs: int = 1, end_time: float = LONG_SIMULATED, work_dir
     """Run the shipped long deposition scene to ``end_time`` and time it (wall time: mesh to reconstruction)."""
     from pycolloid import build as build_module
     from pycolloid.casegen import write_case
+    from pycolloid.results import solver_cpu_times
     from pycolloid.run import run_case
     from pycolloid.scene import Scene
     from pycolloid.verify.common import scene_data
-    from pycolloid.verify.deposition_long import cpu_times
 
     if not end_time > 0:
         raise PycolloidError(f"end time {end_time}: accepted: simulated seconds > 0")
@@ -715,7 +715,7 @@ def long_deposition(n_procs: int = 1, end_time: float = LONG_SIMULATED, work_dir
     started = time.perf_counter()
     result = run_case(case, np=n_procs, progress="lines")
     wall = time.perf_counter() - started
-    _, cpu = cpu_times(case)
+    _, cpu = solver_cpu_times(case)
     run = LongRun(n_procs, end_time, wall, float(cpu[-1]) if len(cpu) else math.nan,
                   int(result.counts.get("adsorbed", 0)), load_before, os.getloadavg()[0])
     if work_dir is None:

@@ -793,3 +793,26 @@ def summarize(res: CaseResults) -> RunSummary:
                                      n / (area * duration) if ok else None,  # type: ignore[operator]
                                      math.sqrt(n) / (area * duration) if ok else None))  # type: ignore[operator]
     return RunSummary(res.case_dir, start, time, initial, injected, exited, in_domain, adsorbed, summaries, source)
+
+
+# --------------------------------------------------------------------------
+# The solver's own CPU time, from its log
+# --------------------------------------------------------------------------
+
+_STEP_TIMES = re.compile(r"^Time = ([0-9.eE+-]+)\s*$.*?^ExecutionTime = ([0-9.eE+-]+) s", re.MULTILINE | re.DOTALL)
+
+
+def solver_cpu_times(case_dir: str | os.PathLike[str]) -> tuple[np.ndarray, np.ndarray]:
+    """(simulated time, solver CPU time) [s] after each step, from log.colloidalFoam (empty if none)."""
+    try:
+        text = (Path(case_dir) / "log.colloidalFoam").read_text(errors="replace")
+    except OSError:
+        return np.zeros(0), np.zeros(0)
+    pairs = np.array(_STEP_TIMES.findall(text), dtype=float).reshape(-1, 2)
+    return pairs[:, 0], pairs[:, 1]
+
+
+def solver_cpu_time(case_dir: str | os.PathLike[str]) -> float:
+    """The solver's last reported ExecutionTime [s] (its CPU time), nan if none."""
+    _, cpu = solver_cpu_times(case_dir)
+    return float(cpu[-1]) if len(cpu) else math.nan

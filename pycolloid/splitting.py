@@ -76,6 +76,19 @@ def weighted_count(ancestors: np.ndarray, weights: np.ndarray | None = None) -> 
                          len(per_ancestor))
 
 
+def _barrier_and_well(scene: Scene, radius: float | None) -> tuple[float, Any, tuple[float, float] | None,
+                                                                   tuple[float, float] | None]:
+    """(radius, surface, (barrier energy, gap) or None, (well energy, gap) or None) of the scene's wall."""
+    from pycolloid.physics.deposition import scene_radius, scene_surface
+    from pycolloid.physics.equilibrium import energy_barrier, secondary_minimum
+
+    ph = scene.physics
+    a = radius or scene_radius(scene)
+    surface = scene_surface(scene)
+    return (a, surface, energy_barrier(ph.van_der_waals, ph.double_layer, a, surface),
+            secondary_minimum(ph.van_der_waals, ph.double_layer, a, surface))
+
+
 def committor(scene: Scene, h: np.ndarray, radius: float | None = None) -> np.ndarray:
     """Probability that a particle at gap h reaches the sink H0·a before the bottom of the secondary minimum.
 
@@ -84,16 +97,11 @@ def committor(scene: Scene, h: np.ndarray, radius: float | None = None) -> np.nd
     Importance splitting).  Gaps beyond the well: 0.  radius: the particles' (default: the injected ones').
     """
     from pycolloid.physics.constants import K_B
-    from pycolloid.physics.deposition import scene_radius, scene_surface
     from pycolloid.physics.dlvo import colloidal_energy
-    from pycolloid.physics.equilibrium import energy_barrier, secondary_minimum
     from pycolloid.physics.wall_hydrodynamics import wall_drag_normal
 
     ph = scene.physics
-    a = radius or scene_radius(scene)
-    surface = scene_surface(scene)
-    top = energy_barrier(ph.van_der_waals, ph.double_layer, a, surface)
-    well = secondary_minimum(ph.van_der_waals, ph.double_layer, a, surface)
+    a, surface, top, well = _barrier_and_well(scene, radius)
     if top is None or well is None:
         raise ValueError("committor: the scene's wall energy has no barrier and secondary minimum")
     s = np.linspace(ph.H0 * a, well[1], 20001)
@@ -116,14 +124,7 @@ def barrier_levels(scene: Scene, gain: float, factor: int = 4, radius: float | N
     levels are evenly spaced in h from the outermost to the innermost.  None without a barrier or for
     gain <= 1.  radius: the particles' (default: the injected ones').
     """
-    from pycolloid.physics.deposition import scene_radius, scene_surface
-    from pycolloid.physics.equilibrium import energy_barrier, secondary_minimum
-
-    ph = scene.physics
-    a = radius or scene_radius(scene)
-    surface = scene_surface(scene)
-    top = energy_barrier(ph.van_der_waals, ph.double_layer, a, surface)
-    well = secondary_minimum(ph.van_der_waals, ph.double_layer, a, surface)
+    a, _, top, well = _barrier_and_well(scene, radius)
     if top is None or well is None or gain <= 1:
         return None
     h = np.linspace(top[1], well[1], 4001)

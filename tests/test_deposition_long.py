@@ -17,7 +17,7 @@ from pycolloid import foamfile
 from pycolloid.casegen import write_case
 from pycolloid.errors import PycolloidError, SceneError
 from pycolloid.foamenv import run_tool
-from pycolloid.results import load_case
+from pycolloid.results import load_case, solver_cpu_times
 from pycolloid.scene import Scene
 from pycolloid.supply import leak_share, poiseuille_flux_below, supply_layer
 from pycolloid.verify import deposition_long
@@ -216,7 +216,7 @@ def test_cost_per_second_reads_the_second_half_of_the_log(tmp_path: Path) -> Non
     steps = "".join(f"Time = {t:g}\n\nCloud: particles 1\nExecutionTime = {cpu:g} s  ClockTime = 1 s\n\n"
                     for t, cpu in [(1, 0.5), (2, 1.0), (3, 4.0), (4, 7.0)])
     (tmp_path / "log.colloidalFoam").write_text("Starting time loop\n\n" + steps)
-    t, cpu = deposition_long.cpu_times(tmp_path)
+    t, cpu = solver_cpu_times(tmp_path)
     assert list(t) == [1, 2, 3, 4] and list(cpu) == [0.5, 1.0, 4.0, 7.0]
     assert deposition_long.cost_per_second(tmp_path) == pytest.approx(3.0)  # from t = 2 s (half of 4 s) on
 

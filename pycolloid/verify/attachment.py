@@ -81,7 +81,6 @@ from __future__ import annotations
 
 import functools
 import math
-import re
 import time
 import tomllib
 from dataclasses import dataclass, replace
@@ -94,7 +93,7 @@ from matplotlib.figure import Figure as MplFigure
 from pycolloid import physics
 from pycolloid.errors import PycolloidError
 from pycolloid.physics import deposition as dep
-from pycolloid.results import load_case
+from pycolloid.results import load_case, solver_cpu_time
 from pycolloid.scene import Scene
 from pycolloid.splitting import WeightedCount, barrier_levels, weighted_count
 from pycolloid.study import load_study, particle_steps, plan_study
@@ -478,18 +477,6 @@ def plain_point(s: Settings, accelerated: Point) -> Point:
     data["run"]["end_time"] = data["injection"]["end"] = end
     plain_scene = Scene.from_dict(data, source=f"{s.scene_path} (plain)")
     return Point(accelerated.concentration, "both", list(accelerated.gravity), plain_scene, data, t0, end, {})
-
-
-_EXECUTION_TIME = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s", re.MULTILINE)
-
-
-def solver_cpu_time(case_dir: Path) -> float:
-    """The solver's last reported ExecutionTime [s] (its CPU time) in log.colloidalFoam, nan if none."""
-    try:
-        found = _EXECUTION_TIME.findall((case_dir / "log.colloidalFoam").read_text(errors="replace"))
-    except OSError:
-        return math.nan
-    return float(found[-1]) if found else math.nan
 
 
 def adsorbed_positions(p: Any) -> np.ndarray:

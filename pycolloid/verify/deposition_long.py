@@ -54,7 +54,6 @@ are in :data:`WINDOWS`); they are compared where they reach.
 from __future__ import annotations
 
 import math
-import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -65,7 +64,7 @@ from matplotlib.figure import Figure as MplFigure
 
 from pycolloid import foamfile
 from pycolloid.physics import deposition as dep
-from pycolloid.results import load_case, read_series
+from pycolloid.results import load_case, read_series, solver_cpu_times
 from pycolloid.scene import Scene
 from pycolloid.verify.attachment import (  # the middle 80 % downstream of the injection plane
     Stretch,
@@ -204,22 +203,9 @@ def theory(scene: Scene) -> Theory:
 # Measuring
 # --------------------------------------------------------------------------
 
-_STEP = re.compile(r"^Time = ([0-9.eE+-]+)\s*$.*?^ExecutionTime = ([0-9.eE+-]+) s", re.MULTILINE | re.DOTALL)
-
-
-def cpu_times(case_dir: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(simulated time, solver CPU time) [s] after each step, from log.colloidalFoam."""
-    try:
-        text = (case_dir / "log.colloidalFoam").read_text(errors="replace")
-    except OSError:
-        return np.zeros(0), np.zeros(0)
-    pairs = np.array(_STEP.findall(text), dtype=float).reshape(-1, 2)
-    return pairs[:, 0], pairs[:, 1]
-
-
 def cost_per_second(case_dir: Path) -> float:
     """Solver CPU seconds per simulated second over the second half of the run (the channel filled)."""
-    t, cpu = cpu_times(case_dir)
+    t, cpu = solver_cpu_times(case_dir)
     if len(t) < 4:
         return math.nan
     half = t >= 0.5 * t[-1]
@@ -268,7 +254,7 @@ class Measured:
 def measure(m: Measured, case_dir: Path, edges: np.ndarray) -> None:
     """Fill in `m` from its case: the deposition table, the window's captures per wall and bin, the costs."""
     m.series = read_series(case_dir)
-    t, cpu = cpu_times(case_dir)
+    t, cpu = solver_cpu_times(case_dir)
     m.time_reached = float(t[-1]) if len(t) else math.nan
     m.cpu_time = float(cpu[-1]) if len(cpu) else math.nan
     m.cost = cost_per_second(case_dir)
