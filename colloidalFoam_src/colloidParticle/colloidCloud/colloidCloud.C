@@ -32,7 +32,7 @@ namespace
     {
         injectionDraws = 1,
         collisionDraws = 2,
-        brownianDraws = 3,
+        brownianDraws = Foam::colloidCloud::brownianPurpose,
         copyBranches = 4,
         rouletteDraws = 5
     };
@@ -212,6 +212,14 @@ Foam::colloidCloud::colloidCloud
             << exit(FatalIOError);
     }
 
+    if (splitting_.active())
+    {
+        Info<< "Importance splitting: " << splitting_.levels()
+            << " levels, gap " << splitting_.outer() << " to "
+            << splitting_.inner() << " m, factor " << splitting_.factor()
+            << " (physics.md, Importance splitting)" << endl;
+    }
+
     if (readFields)
     {
         colloidParticle::readFields(*this);
@@ -244,25 +252,39 @@ Foam::Random Foam::colloidCloud::stepRandom
 }
 
 
+std::uint64_t Foam::colloidCloud::identityHash
+(
+    const label purpose,
+    const label origProc,
+    const label origId,
+    const label branch
+) const
+{
+    std::uint64_t h = mix(std::uint64_t(seed_));
+    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
+    h = mix(h ^ std::uint64_t(purpose));
+    h = mix(h ^ std::uint64_t(origProc));
+    h = mix(h ^ std::uint64_t(origId));
+    // An original particle's hash is that of a run without splitting
+    if (branch != 0)
+    {
+        h = mix(h ^ std::uint64_t(branch));
+    }
+    return h;
+}
+
+
 Foam::Random Foam::colloidCloud::particleRandom
 (
     const label origProc,
     const label origId,
     const label branch,
-    const label subStep
+    const label subStep,
+    const label purpose
 ) const
 {
-    std::uint64_t h = mix(std::uint64_t(seed_));
-    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
-    h = mix(h ^ std::uint64_t(brownianDraws));
-    h = mix(h ^ std::uint64_t(origProc));
-    h = mix(h ^ std::uint64_t(origId));
-    if (branch != 0)
-    {
-        h = mix(h ^ std::uint64_t(branch));
-    }
-    h = mix(h ^ std::uint64_t(subStep));
-    return Random(label(h >> 33));
+    const std::uint64_t h = identityHash(purpose, origProc, origId, branch);
+    return Random(label(mix(h ^ std::uint64_t(subStep)) >> 33));
 }
 
 
@@ -273,14 +295,9 @@ Foam::label Foam::colloidCloud::copyBranch
     const label copy
 ) const
 {
-    std::uint64_t h = mix(std::uint64_t(seed_));
-    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
-    h = mix(h ^ std::uint64_t(copyBranches));
-    h = mix(h ^ std::uint64_t(p.origProc()));
-    h = mix(h ^ std::uint64_t(p.origId()));
-    h = mix(h ^ std::uint64_t(p.branch()));
-    h = mix(h ^ std::uint64_t(subStep));
-    h = mix(h ^ std::uint64_t(copy));
+    std::uint64_t h =
+        identityHash(copyBranches, p.origProc(), p.origId(), p.branch());
+    h = mix(mix(h ^ std::uint64_t(subStep)) ^ std::uint64_t(copy));
     // 31 bits, never 0 (0 marks an original particle)
     return label(h >> 33) | 1;
 }
@@ -292,14 +309,10 @@ Foam::Random Foam::colloidCloud::rouletteRandom
     const label subStep
 ) const
 {
-    std::uint64_t h = mix(std::uint64_t(seed_));
-    h = mix(h ^ std::uint64_t(mesh_.time().timeIndex()));
-    h = mix(h ^ std::uint64_t(rouletteDraws));
-    h = mix(h ^ std::uint64_t(p.origProc()));
-    h = mix(h ^ std::uint64_t(p.origId()));
-    h = mix(h ^ std::uint64_t(p.branch()));
-    h = mix(h ^ std::uint64_t(subStep));
-    return Random(label(h >> 33));
+    return particleRandom
+    (
+        p.origProc(), p.origId(), p.branch(), subStep, rouletteDraws
+    );
 }
 
 

@@ -207,6 +207,17 @@ class colloidCloud
         //- A generator for this time step and purpose (see Description)
         Random stepRandom(const label purpose, const bool perProcessor) const;
 
+        //- The hash of seed, the time-step index, a purpose and a
+        //  particle's identity and branch (0: left out), that its draws are
+        //  seeded from
+        std::uint64_t identityHash
+        (
+            const label purpose,
+            const label origProc,
+            const label origId,
+            const label branch
+        ) const;
+
         //- Patch of the nearest wall of adsorbed particles read without one
         void findAdsorbedPatches();
 
@@ -233,6 +244,10 @@ class colloidCloud
 
 
 public:
+
+    //- The purpose hashed into the Brownian draws (colloidCloud.C's
+    //  randomPurpose brownianDraws)
+    static constexpr label brownianPurpose = 3;
 
     // Constructors
 
@@ -292,12 +307,15 @@ public:
             //  (origProc, origId), branch (a copy's of importance splitting;
             //  0 leaves the hash of an original particle as it was) and
             //  sub-step (see brownianMotion)
+            //  (purpose: another stream of draws per sub-step, the
+            //  roulette's)
             Random particleRandom
             (
                 const label origProc,
                 const label origId,
                 const label branch,
-                const label subStep
+                const label subStep,
+                const label purpose = brownianPurpose
             ) const;
             //- The branch of copy number copy (>= 1) of a particle split
             //  after sub-step subStep of this time step: a hash of the step
