@@ -116,12 +116,14 @@ def committor(scene: Scene, h: np.ndarray, radius: float | None = None) -> np.nd
 def barrier_levels(scene: Scene, gain: float, factor: int = 4, radius: float | None = None) -> Levels | None:
     """Levels for the scene's particle-wall energy barrier that multiply a crossing particle about `gain` times.
 
-    The k-th level from the barrier lies where the committor (:func:`committor`) is factor^-k: a copy at
-    one level reaches the next with a probability of about 1/factor, so each level holds about as many
+    The k-th level from the barrier lies where the committor (:func:`committor`) is factor^-(k+1): a copy
+    at one level reaches the next with a probability of about 1/factor, so each level holds about as many
     copies as the one before (none crowds, none empties), and a copy at the innermost level crosses with
-    a probability of about 1/factor (not nearly surely: copies of one particle that all cross only add
-    to the spread).  count = ceil(log_factor gain) levels, fewer if the well comes first; the solver's
-    levels are evenly spaced in h from the outermost to the innermost.  None without a barrier or for
+    a probability of about factor^-2.  No level lies nearer the barrier: copies there nearly all cross
+    together and only add to the spread of the weights (measured at 0.03 M: levels from q = 4^-5 to 4^-2
+    were as efficient as to 4^-1, with a quarter of the adsorbed copies).  count = ceil(log_factor gain)
+    levels, fewer if the well comes first; the solver's levels are evenly spaced in h from the outermost
+    to the innermost.  None without a barrier or for
     gain <= 1.  radius: the particles' (default: the injected ones').
     """
     a, _, top, well = _barrier_and_well(scene, radius)
@@ -131,7 +133,7 @@ def barrier_levels(scene: Scene, gain: float, factor: int = 4, radius: float | N
     q = committor(scene, h, a)  # falls from about 1/2 at the top to 0 at the well
     count = max(1, math.ceil(math.log(gain) / math.log(factor) - 1e-9))
     gaps = []
-    for k in range(1, count + 1):
+    for k in range(2, count + 2):
         beyond = np.nonzero(q < float(factor) ** -k)[0]
         if len(beyond) == 0:
             break

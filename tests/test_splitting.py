@@ -41,15 +41,15 @@ def attachment_scene(concentration: float) -> Scene:
 
 @pytest.mark.parametrize("concentration", [0.035, 0.03, 0.028])
 def test_levels_follow_the_committor(concentration: float) -> None:
-    """The k-th level from the barrier is where the committor is 4^-k (its grid: 1e-3 of the range in h);
+    """The k-th level from the barrier is where the committor is 4^-(k+1) (its grid: 1e-3 of the range in h);
     the committor is 1/2 near the barrier's top and falls monotonically towards the well."""
     scene = attachment_scene(concentration)
     levels = barrier_levels(scene, 1024)
     assert levels is not None and levels.factor == 4
     assert levels.inner <= levels.outer
     q_inner, q_outer = committor(scene, np.array([levels.inner, levels.outer]))
-    assert q_inner == pytest.approx(0.25, rel=0.05)
-    assert q_outer == pytest.approx(4.0**-levels.count, rel=0.05)
+    assert q_inner == pytest.approx(4.0**-2, rel=0.05)
+    assert q_outer == pytest.approx(4.0 ** -(levels.count + 1), rel=0.05)
     h = np.linspace(1.8e-9, 6e-9, 200)
     q = committor(scene, h)
     assert np.all(np.diff(q) <= 0)
