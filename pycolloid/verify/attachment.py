@@ -15,6 +15,8 @@ and the last write (adsorbed particles stay where they stopped: a set
 difference of positions, :func:`pycolloid.verify.leveque.new_captures`),
 divided by the area and the window: the mean flux.  Its count is Poisson,
 so its relative standard error is 1/sqrt(N); α's is sqrt(1/N + 1/N_fav).
+With importance splitting (below) the count is weighted and its error is
+clustered by ancestor (:func:`pycolloid.splitting.weighted_count`).
 
 How rare events are made affordable without changing what is measured
 (docs/attachment.md):
@@ -45,6 +47,14 @@ How rare events are made affordable without changing what is measured
   resolved on its own scale while the bulk of the layer takes the large
   step.  At dt = 5 ms the floor binds at the barrier and it is crossed about
   half as often (measured: docs/attachment.md).
+
+- *Importance splitting* where the continuum α < ``splitting_below``
+  (docs/physics.md, Importance splitting): levels of the gap between the
+  secondary minimum and the barrier at the committor's 4^-(k+1), copies
+  with a quarter of the weight per level gained, a roulette on the way
+  back.  This one does change what is counted (weights), not its mean; the
+  full variant checks it against the same point without splitting
+  (``splitting_check``).
 
 The unbiasedness of these accelerations is checked against a plain run at
 the favourable concentration: injection over the whole gap (both walls at
