@@ -70,7 +70,13 @@ def test_the_top_wall_is_the_bottom_wall_with_gravity_reversed(quick_points: lis
     assert attachment.mirror_error(bottom.scene) < 1e-6
     # Gravity pulls towards the bottom wall: it collects more than the top one, by a few per cent
     ratio = bottom.theory["continuum"] / top.theory["continuum"]
-    assert 1.005 < ratio < 1.1
+    assert ratio > 1
+    # ... in proportion to gravity while the settling Peclet number is small: twice g, about twice the excess
+    def doubled(p: attachment.Point) -> attachment.Point:
+        g = tuple(2 * c for c in p.scene.fluid.gravity)
+        return replace(p, scene=replace(p.scene, fluid=replace(p.scene.fluid, gravity=g)))
+    ratio_2g = attachment.theory(doubled(bottom).scene)["continuum"] / attachment.theory(doubled(top).scene)["continuum"]
+    assert (ratio_2g - 1) / (ratio - 1) == pytest.approx(2.0, rel=0.1)
     # ... by about the settling Peclet number of the diffusion layer, Pe = v_s delta / D (mid-wall): the
     # drift v_s carries particles across the layer in delta / v_s against delta^2 / D for diffusion
     sc = bottom.scene
