@@ -103,13 +103,8 @@ void Foam::depositionTable::setSums(const scalar* sums)
     const label n = counts_.size();
     forAll(counts_, i)
     {
-        // Whole particles without splitting: rounded off the sum's
-        // round-off
+        // Weighted (sums of 1 are exact: whole counts without splitting)
         counts_[i] = sums[i];
-        if (mag(sums[i] - std::round(sums[i])) < 1e-9*max(1, mag(sums[i])))
-        {
-            counts_[i] = std::round(sums[i]);
-        }
         coverage_[i] = areas_[i] > 0 ? sums[n + i]/areas_[i] : 0;
     }
 }
