@@ -519,7 +519,8 @@ def _documents(keys: st.SearchStrategy[str]) -> st.SearchStrategy[dict[str, Any]
         return entries | st.lists(entries | children, max_size=4).filter(_unambiguous)
 
     values = st.recursive(plain, nest, max_leaves=12)
-    return st.dictionaries(keys, values | entry_only | st.none(), max_size=6)
+    # A top-level FoamFile entry is the header, read as one (so not a document's own entry)
+    return st.dictionaries(keys.filter(lambda k: k != "FoamFile"), values | entry_only | st.none(), max_size=6)
 
 
 documents = _documents(keys)
