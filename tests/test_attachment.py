@@ -51,7 +51,7 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
         expected = p.theory["continuum"] * attachment.stretch(p.scene).area * window
         alpha = p.theory["continuum"] / fav[p.wall]
         # A weighted count (importance splitting, below splitting_below) has splitting_variance of Poisson's
-        variance = s.splitting_variance if p.splitting else 1.0
+        variance = s.variance_share(p.concentration) if p.splitting else 1.0
         assert bool(p.splitting) == (alpha < s.splitting_below) and bool(p.splitting) == p.scene.physics.splitting
         if window < s.max_window:  # the window reaches the target error at the expected rate
             target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
@@ -107,6 +107,30 @@ def test_the_plain_run_has_the_same_concentration_over_the_whole_gap() -> None:
     assert plain.scene.run.dt == pytest.approx(float(s.plain["dt"])) and plain.scene.run.dt <= fav.scene.run.dt
     assert plain.scene.geometry.lengths[2] == pytest.approx(float(s.plain["width"]))
     assert plain.t0 == fav.t0 and plain.end - plain.t0 >= float(s.plain["window"])
+
+
+def test_the_splitting_check_runs_the_first_half_without_splitting() -> None:
+    s = attachment.settings(full=True)
+    split = next(p for p in attachment.plan(s) if p.wall == "bottom" and math.isclose(p.concentration, s.splitting_check))
+    assert split.scene.physics.splitting and s.variance_share(split.concentration) < 1
+    unsplit = attachment.unsplit_point(split)
+    assert not unsplit.scene.physics.splitting and unsplit.t0 == split.t0
+    assert unsplit.end == pytest.approx(0.5 * (split.t0 + split.end)) and unsplit.scene.run.end_time == unsplit.end
+    # Its own halves fall on writes (measure needs writes at t0, the middle and the end)
+    for t in (unsplit.t0, 0.5 * (unsplit.t0 + unsplit.end), unsplit.end):
+        assert t / unsplit.scene.run.write_interval == pytest.approx(round(t / unsplit.scene.run.write_interval))
+
+
+@pytest.mark.parametrize("table", [0.25, {"0.03": -1.0}, {"low": 0.25}])
+def test_a_bad_variance_table_is_refused_naming_the_key(tmp_path: Path, table: object) -> None:
+    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
+    line = next(ln for ln in text.splitlines() if ln.startswith("splitting_variance"))
+    value = repr(table) if not isinstance(table, dict) else "{ " + ", ".join(f'"{k}" = {v}' for k, v in table.items()) + " }"
+    bad = tmp_path / "attachment.toml"
+    bad.write_text(text.replace(line, f"splitting_variance = {value}").replace(
+        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    with pytest.raises(attachment.PycolloidError, match="attachment.splitting_variance.*accepted"):
+        attachment.settings(full=True, path=bad)
 
 
 def test_continuum_alpha_falls_with_the_barrier() -> None:

@@ -93,7 +93,7 @@ import functools
 import math
 import time
 import tomllib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -161,13 +161,18 @@ class Settings:
     plain: dict[str, float]
     full: bool
     #: Importance splitting where the continuum alpha is below splitting_below (0: never), its levels multiplying a
-    #: crossing particle about splitting_gain times; splitting_variance: the variance of a weighted count per
-    #: expected capture, as a share of Poisson's, which sizes the window
+    #: crossing particle about splitting_gain times; splitting_variance: by concentration, the variance of a
+    #: weighted count per expected capture as a share of Poisson's (measured), which sizes the window
     splitting_below: float = 0.0
     splitting_gain: float = 1024.0
-    splitting_variance: float = 1.0
+    splitting_variance: dict[float, float] = field(default_factory=dict)
     #: The concentration whose bottom-wall point also runs without splitting, to check it is unbiased (0: none)
     splitting_check: float = 0.0
+
+    def variance_share(self, concentration: float) -> float:
+        """A split point's variance per expected capture as a share of Poisson's: the measured one of its
+        concentration, else 1 (a plain count's, which sizes the window on the safe side)."""
+        return next((v for c, v in self.splitting_variance.items() if math.isclose(c, concentration)), 1.0)
 
 
 def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
@@ -201,8 +206,22 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
         min_window=window or float(table["min_window"]), max_window=window or float(table["max_window"]),
         plain=plain, full=full, splitting_below=float((quick if not full else table).get("splitting_below", 0.0)),
         splitting_gain=float(table.get("splitting_gain", 1024.0)),
-        splitting_variance=float(table.get("splitting_variance", 1.0)),
+        splitting_variance=_variance_shares(path, table.get("splitting_variance", {})),
         splitting_check=float(table.get("splitting_check", 0.0)) if full else 0.0)
+
+
+def _variance_shares(path: Path, table: Any) -> dict[float, float]:
+    """attachment.splitting_variance: {"concentration" = share}, each share > 0."""
+    accepted = 'a table of concentration = share > 0, e.g. { "0.03" = 0.25 }'
+    if not isinstance(table, dict):
+        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}")
+    try:
+        shares = {float(c): float(v) for c, v in table.items()}
+    except (TypeError, ValueError):
+        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}") from None
+    if not all(v > 0 for v in shares.values()):
+        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}")
+    return shares
 
 
 def wall_of(gravity: list[float]) -> str:
@@ -447,7 +466,7 @@ def plan(s: Settings) -> list[Point]:
             p.scene = Scene.from_dict(p.data, source=p.scene.source)
             p.splitting = (f"{levels.count} levels, h = {levels.outer * 1e9:.2f}–{levels.inner * 1e9:.2f} nm, "
                            f"factor {levels.factor}")
-            variance = s.splitting_variance
+            variance = s.variance_share(p.concentration)
         p.end = p.t0 + _window(p.theory["continuum"] * st.area, alpha, s, variance)
         for key, value in (("run.end_time", p.end), ("injection.end", p.end), ("run.write_interval", s.write_interval)):
             *parents, last = key.split(".")
@@ -459,13 +478,17 @@ def plan(s: Settings) -> list[Point]:
 
 
 def unsplit_point(split: Point) -> Point:
-    """The same point without importance splitting (the same window)."""
+    """The same point without importance splitting over the first half of its window (written twice as often,
+    so that this half has halves of its own): compared with the split run's first half."""
     import copy
 
     data = copy.deepcopy(split.data)
     for key in ("splitting", "splitting_outer", "splitting_inner", "splitting_levels", "splitting_factor"):
         data["physics"].pop(key, None)
-    return replace(split, scene=Scene.from_dict(data, source=split.scene.source), data=data, splitting="")
+    end = 0.5 * (split.t0 + split.end)
+    data["run"].update(end_time=end, write_interval=0.5 * float(data["run"]["write_interval"]))
+    data["injection"]["end"] = end
+    return replace(split, scene=Scene.from_dict(data, source=split.scene.source), data=data, end=end, splitting="")
 
 
 def plain_point(s: Settings, accelerated: Point) -> Point:
@@ -767,23 +790,28 @@ def _unbiased(result: ExperimentResult, fav: dict[str, Point], plain: dict[str, 
 
 
 def _split_unbiased(result: ExperimentResult, split: Point, unsplit: Point) -> None:
-    """Importance splitting against the same point without it: the fluxes agree within 3 combined errors."""
-    ok = split.ok and unsplit.ok and split.captures > 0 and unsplit.captures > 0
-    diff = split.flux / unsplit.flux - 1 if ok else math.nan
-    sigma = math.hypot(split.error, unsplit.error) if ok else math.nan
+    """Importance splitting against the same point without it over the first half of the split run's window:
+    the weighted and the plain count agree within 3 combined errors."""
+    half = split.halves[0]
+    ok = split.ok and unsplit.ok and half.total > 0 and unsplit.captures > 0
+    diff = half.total / unsplit.captures - 1 if ok else math.nan
+    sigma = math.hypot(half.error / half.total, unsplit.error) if ok else math.nan
+    window = f"{unsplit.t0:g}–{unsplit.end:g} s"
     result.check(f"unbiased: importance splitting at {split.concentration:g} M (bottom wall) against no splitting",
                  ok and abs(diff) <= SIGMAS * sigma, f"{diff:+.2%} ({abs(diff) / sigma:.2f} σ)" if ok else "not measured",
-                 f"within {SIGMAS:g} combined standard errors", f"split {_captures_text(split)}, CPU "
-                 f"{split.cpu_time:.0f} s; unsplit {_captures_text(unsplit)}, CPU {unsplit.cpu_time:.0f} s")
-    result.data["splitting_check"] = {"concentration": split.concentration, "split": [split.captures, split.captures_error],
-                                      "unsplit": [unsplit.captures, unsplit.captures_error], "difference": diff,
-                                      "sigma": sigma, "cpu": [split.cpu_time, unsplit.cpu_time]}
+                 f"within {SIGMAS:g} combined standard errors", f"{window}: split {half.total:.4g} ± {half.error:.2g} "
+                 f"({half.events} events); unsplit {_captures_text(unsplit)}, CPU {unsplit.cpu_time:.0f} s")
+    result.data["splitting_check"] = {"concentration": split.concentration, "window": [unsplit.t0, unsplit.end],
+                                      "split": [half.total, half.error], "unsplit": [unsplit.captures,
+                                      unsplit.captures_error], "difference": diff, "sigma": sigma,
+                                      "cpu": [split.cpu_time, unsplit.cpu_time]}
     if ok:
-        # The efficiency: the inverse of (relative variance x CPU time), split over unsplit
+        # The efficiency: the inverse of (relative variance x CPU time), split over unsplit, over the whole
+        # window (the split run's CPU time is spent over twice the unsplit one's window)
         gain = (unsplit.error**2 * unsplit.cpu_time) / (split.error**2 * split.cpu_time)
-        result.notes.append(f"Importance splitting at {split.concentration:g} M: {diff:+.1%} ± {sigma:.1%} against the "
-                            f"same window without it; {gain:.1f}× the statistical efficiency (1/(relative variance × "
-                            "CPU time)).")
+        result.notes.append(f"Importance splitting at {split.concentration:g} M: {diff:+.1%} ± {sigma:.1%} against "
+                            f"the same point without it ({window}); {gain:.1f}× the statistical efficiency "
+                            "(1/(relative variance × CPU time)).")
 
 
 def _plot(points: list[Point], fav: dict[str, Point], curve_c: np.ndarray, curve: dict[str, np.ndarray],
