@@ -53,8 +53,10 @@ How rare events are made affordable without changing what is measured
   secondary minimum and the barrier at the committor's 4^-(k+1), copies
   with a quarter of the weight per level gained, a roulette on the way
   back.  This one does change what is counted (weights), not its mean; the
-  full variant checks it against the same point without splitting
-  (``splitting_check``).
+  full variant checks it against the same point without splitting over the
+  first half of the window (``splitting_check``).  A split point's window is
+  sized by the variance share measured at its concentration
+  (``splitting_variance``).
 
 The unbiasedness of these accelerations is checked against a plain run at
 the favourable concentration: injection over the whole gap (both walls at
