@@ -152,6 +152,7 @@ def advise(scene: Scene) -> Advice:
         rec.append(f"mass loading {loading:.2g} ({what}): two-way coupling may matter")
     rec += acceleration_advice(scene)  # what the scene's accelerations do
     rec += _accelerations(scene, residence, diffusivity, u_settle)  # what it could do besides
+    rec += splitting_advice(scene)
     return advice
 
 
@@ -287,3 +288,41 @@ def _accelerations(scene: Scene, residence: float, diffusivity: float, u_settle:
                 out.append(f"supply layer: the injection box ({span:.3g} m across) lies within reach of the walls "
                            f"({layer:.3g} m in the residence time {residence:.3g} s): no saving")
     return out
+
+
+#: Importance splitting pays from about this barrier [kT] up: on the attachment scene it was 0.2x as efficient as
+#: no splitting at 6.4 kT, 3x at 8.0 kT and 30x at 9.7 kT (docs/attachment.md)
+SPLITTING_BARRIER_KT = 7.5
+#: The copies a crossing particle makes: 4 levels of 4 (docs/attachment.md)
+SPLITTING_GAIN = 256.0
+
+
+def splitting_advice(scene: Scene) -> list[str]:
+    """Whether importance splitting across the wall's energy barrier pays (docs/physics.md, Importance
+    splitting), with the levels of :func:`pycolloid.splitting.barrier_levels`; nothing without a barrier or
+    without what splitting needs (Brownian motion, adsorption at a wall)."""
+    from pycolloid.physics.deposition import barrier_table
+    from pycolloid.splitting import barrier_levels
+
+    ph = scene.physics
+    if not (ph.colloidal_on and ph.brownian and ph.adsorption and scene.geometry.walls()):
+        return []
+    (row,) = barrier_table(scene, [scene.colloidal.concentration])
+    barrier = row.barrier_kT if row.barrier_kT is not None else -math.inf
+    where = f"{barrier:.3g} kT barrier at h = {row.position:.3g} m" if row.position is not None else "no barrier"
+    if ph.splitting:
+        if barrier < SPLITTING_BARRIER_KT:
+            return [f"importance splitting is on at a {where}: below {SPLITTING_BARRIER_KT:g} kT it was measured "
+                    "less efficient than none (0.2x at 6.4 kT, docs/attachment.md); [physics] splitting = false"]
+        return [f"importance splitting on at a {where}: captures are weighted (Particles.weight; "
+                "pycolloid.splitting.weighted_count gives their error)"]
+    levels = barrier_levels(scene, SPLITTING_GAIN) if barrier >= SPLITTING_BARRIER_KT else None
+    if levels is None:
+        return []
+    keys = ", ".join(f"{k} = {str(v).lower() if isinstance(v, bool) else f'{v:.4g}'}"
+                     for k, v in levels.physics_keys().items())
+    clashes = [name for name, on in (("collision", ph.collision != "none"), ("particle_particle", ph.particle_particle),
+                                     ("coupling = twoWay", ph.coupling == "twoWay")) if on]
+    return [f"rare captures: a {where} turns most approaches back; importance splitting across it ([physics] "
+            f"{keys}) was 3x as efficient as none at 8 kT and 30x at 9.7 kT (docs/attachment.md); serial runs only"
+            + (f"; it needs {', '.join(clashes)} off" if clashes else "")]

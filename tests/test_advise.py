@@ -78,3 +78,37 @@ def test_cli_advise_bad_scene_is_a_clear_error(tmp_path: Path) -> None:
     missing = tmp_path / "nope.toml"
     proc = subprocess.run([*PYCOLLOID, "advise", str(missing)], capture_output=True, text=True)
     assert proc.returncode == 1 and "Traceback" not in proc.stderr and "nope.toml" in proc.stderr
+
+
+def _attachment_scene(concentration: float, **physics_keys: Any) -> Scene:
+    import tomllib
+
+    data = tomllib.loads((Path(__file__).parents[1] / "cases" / "attachment" / "scene.toml").read_text())
+    data["colloidal"]["concentration"] = concentration
+    data["physics"].update(physics_keys)
+    return Scene.from_dict(data)
+
+
+def test_splitting_is_advised_only_where_the_barrier_makes_it_pay() -> None:
+    from pycolloid.advise import SPLITTING_BARRIER_KT, SPLITTING_GAIN, splitting_advice
+    from pycolloid.physics.deposition import barrier_table
+    from pycolloid.splitting import barrier_levels
+
+    # 0.03 M: an 8.0 kT barrier, above the threshold: the advice carries barrier_levels' keys
+    scene = _attachment_scene(0.03)
+    (row,) = barrier_table(scene, [0.03])
+    assert row.barrier_kT is not None and row.barrier_kT >= SPLITTING_BARRIER_KT
+    (line,) = splitting_advice(scene)
+    levels = barrier_levels(scene, SPLITTING_GAIN)
+    assert levels is not None and levels.gain == 256
+    assert f"splitting_outer = {levels.outer:.4g}" in line and f"splitting_levels = {levels.count}" in line
+    # 0.032 M (6.4 kT, where splitting was less efficient than none) and 0.1 M (no barrier): no advice
+    assert splitting_advice(_attachment_scene(0.032)) == [] and splitting_advice(_attachment_scene(0.1)) == []
+    # ... and with splitting switched on there, the advice is to switch it off
+    (off,) = splitting_advice(_attachment_scene(0.032, **barrier_levels(scene, SPLITTING_GAIN).physics_keys()))
+    assert "splitting = false" in off
+    # What splitting cannot run with is named
+    (clash,) = splitting_advice(_attachment_scene(0.03, collision="hardSphere"))
+    assert "collision" in clash
+    # It is part of pycolloid advise
+    assert line in advise(scene).recommendations
