@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pycolloid import physics
-from pycolloid.scene import Scene
+from pycolloid.scene import Scene, splitting_clashes
 
 #: Colloidal forces below this fraction of gravity plus drag are negligible.
 NEGLIGIBLE_FRACTION = 0.01
@@ -321,8 +321,7 @@ def splitting_advice(scene: Scene) -> list[str]:
         return []
     keys = ", ".join(f"{k} = {str(v).lower() if isinstance(v, bool) else f'{v:.4g}'}"
                      for k, v in levels.physics_keys().items())
-    clashes = [name for name, on in (("collision", ph.collision != "none"), ("particle_particle", ph.particle_particle),
-                                     ("coupling = twoWay", ph.coupling == "twoWay")) if on]
+    clashes = splitting_clashes(ph)
     return [f"rare captures: a {where} turns most approaches back; importance splitting across it ([physics] "
             f"{keys}) was 3x as efficient as none at 8 kT and 30x at 9.7 kT (docs/attachment.md); serial runs only"
             + (f"; it needs {', '.join(clashes)} off" if clashes else "")]

@@ -995,6 +995,14 @@ def _physics(sec: _Section | None) -> Physics | None:
     return physics
 
 
+def splitting_clashes(physics: Physics) -> list[str]:
+    """The switched-on [physics] keys importance splitting cannot run with: copies of one particle are
+    alternative histories, so they must not meet (collision) or act on each other or on the fluid."""
+    return [name for name, on in (("collision", physics.collision != "none"),
+                                  ("particle_particle", physics.particle_particle),
+                                  ("coupling", physics.coupling == "twoWay")) if on]
+
+
 def _splitting_ok(sec: _Section, physics: Physics) -> bool:
     """Importance splitting's conditions (physics.md, Importance splitting); a problem when one fails."""
     if physics.splitting_inner > physics.splitting_outer:
@@ -1006,9 +1014,7 @@ def _splitting_ok(sec: _Section, physics: Physics) -> bool:
         sec.problems.add(sec.key("splitting_levels"), 1, "one level has one gap",
                          "splitting_inner = splitting_outer, or splitting_levels >= 2")
         return False
-    clashes = [name for name, on in (("collision", physics.collision != "none"),
-                                     ("particle_particle", physics.particle_particle),
-                                     ("coupling", physics.coupling == "twoWay")) if on]
+    clashes = splitting_clashes(physics)
     if clashes or not physics.brownian or not (physics.colloidal_on or physics.adsorption):
         sec.problems.add(sec.key("splitting"), True,
                          "copies of one particle are alternative histories: they must not meet or act together"
