@@ -508,10 +508,12 @@ def _channel(scene: Scene) -> tuple[float, float, float]:
 
 
 def scene_radius(scene: Scene) -> float:
-    """Radius [m] of the scene's injected particles (their mean diameter / 2)."""
-    if scene.injection is None:
-        raise PycolloidError(f"{scene.source}: no [injection]: the deposition theory needs the injected stream")
-    return 0.5 * float(scene.injection.diameter_mean)
+    """Radius [m] of the scene's injected particles (their mean diameter / 2), else of its seeded ones."""
+    if scene.injection is not None:
+        return 0.5 * float(scene.injection.diameter_mean)
+    if len(scene.particles):
+        return 0.5 * float(np.mean(scene.particles.diameters))
+    raise PycolloidError(f"{scene.source}: no [injection] and no particles: the theory needs their size")
 
 
 def scene_inlet(scene: Scene) -> ChannelInlet:
@@ -563,6 +565,82 @@ def wall_potential(scene: Scene, colloidal: bool = True) -> Callable[[FloatArray
     return phi
 
 
+def _normal_transport(scene: Scene, colloidal: bool = True, wall_hydrodynamics: bool | None = None,
+                      gravity: bool = True) -> tuple[float, float, Callable[[FloatArray, FloatArray], FloatArray],
+                                                     Callable[[FloatArray], FloatArray] | None]:
+    """(a, D_inf, potential(h_bottom, h_top), drag_normal(h/a) or None): the normal transport of a channel scene's
+    particles as the solver has it: both walls' energy over kT (wall_potential) plus gravity's W y/kT, and
+    Brenner's lambda_perp below physics.wall_hydrodynamics_cutoff (None: no wall hydrodynamics)."""
+    a = scene_radius(scene)
+    T = scene.colloidal.T
+    D_inf = K_B * T / (6.0 * math.pi * scene.fluid.nu * scene.fluid.rho * a)
+    hydro = scene.physics.wall_hydrodynamics != "none" if wall_hydrodynamics is None else bool(wall_hydrodynamics)
+    cutoff = float(scene.physics.wall_hydrodynamics_cutoff)  # the solver's corrections act for h/a < cutoff
+    wall = wall_potential(scene, colloidal)
+    g_normal = float(scene.fluid.gravity[1]) if gravity else 0.0
+    weight_over_kT = -particle_weight(a, scene.particles.rho_p, scene.fluid.rho, g_normal) / (K_B * T)
+
+    def potential(h_b: FloatArray, h_t: FloatArray) -> FloatArray:
+        # W > 0 (gravity along -y) raises the energy away from the bottom wall: +W h there, -W h at the top.
+        return wall(h_b) + wall(h_t) + weight_over_kT * (h_b + a)
+
+    def drag_normal(r: FloatArray) -> FloatArray:
+        return np.where(r < cutoff, wall_drag_normal(r), 1.0)
+
+    return a, D_inf, potential, drag_normal if hydro else None
+
+
+def wall_capture_probability(scene: Scene, h0: float, times: ArrayLike, *, h_max: float = 2e-5,
+                             cells_per_decade: int = 200, steps: int = 2000, sub_cells: int = 8) -> FloatArray:
+    """P(t): the probability that a particle (scene_radius) released at rest at gap h0 [m] from the bottom wall of a channel
+    scene has reached the sink h = H0 a by each of `times` [s] (docs/deposition_theory.md, Capture from a
+    secondary minimum).
+
+    The normal part of the transport of scene_deposition, alone: the time-dependent Smoluchowski equation
+    dn/dt = -dJ/dh, J = -(D_inf/lambda_perp)(dn/dh + n dphi/dh), phi the wall energy and gravity's over kT,
+    n = 0 at the sink and J = 0 at h_max (far beyond the colloidal cutoff: a particle that gets there in the
+    times asked is as good as gone). The flow does not enter: it moves a particle along the wall, never
+    towards it. Finite volumes on channel_deposition's grid and exponentially fitted fluxes, BDF2 on `steps`
+    geometric time steps from 1e-9 of the last time; P = 1 - the mass left (the sink takes what leaves).
+    """
+    ts = np.asarray(times, dtype=float)
+    t_end = _positive("times", float(np.max(ts)))
+    a, D_inf, potential, drag_normal = _normal_transport(scene)
+    hs = scene.physics.H0 * a
+    if not hs < h0 < h_max:
+        raise PycolloidError(f"h0 = {h0!r} m: accepted: between the sink H0 a = {hs:.3g} m and h_max = {h_max:.3g} m")
+    h = _sink_grid(hs, h_max, int(cells_per_decade), h_max / 400.0)
+    far = 2.0 * (a + h_max) + 2.0 * a * float(scene.colloidal.cutoff)  # the top wall beyond every force's reach
+    forward, backward = _face_coefficients(a + h, a, far, D_inf, potential, drag_normal, sub_cells)
+    width = np.empty_like(h)
+    width[1:-1] = 0.5 * (h[2:] - h[:-2])
+    width[-1] = 0.5 * (h[-1] - h[-2])
+    m = len(h) - 1  # unknowns: nodes 1 .. N-1 (n = 0 on the sink, no flux through h_max)
+    ab = np.zeros((3, m))
+    ab[0, 1:] = -backward[1:]
+    ab[2, :-1] = -forward[1:]
+    diag = backward + np.append(forward[1:], 0.0)
+    n = np.zeros(m)
+    start = int(np.argmin(np.abs(h[1:] - h0)))
+    n[start] = 1.0 / width[1:][start]
+    t_nodes = np.concatenate([[0.0], np.geomspace(1e-9 * t_end, t_end, int(steps))])
+    captured = np.zeros(len(t_nodes))
+    previous = n
+    for k in range(1, len(t_nodes)):
+        dt = t_nodes[k] - t_nodes[k - 1]
+        w = dt / (t_nodes[k - 1] - t_nodes[k - 2]) if k > 1 else math.inf
+        if w > 1.5:  # backward Euler (variable-step BDF2 is zero-stable for step ratios below 1 + sqrt 2)
+            c0, history = 1.0, n
+        else:
+            c0 = (1.0 + 2.0 * w) / (1.0 + w)
+            history = (1.0 + w) * n - w * w / (1.0 + w) * previous
+        ab[1] = c0 * width[1:] / dt + diag
+        previous = n
+        n = solve_banded((1, 1), ab, width[1:] / dt * history)
+        captured[k] = 1.0 - float(np.sum(width[1:] * n))
+    return np.interp(ts, t_nodes, captured)
+
+
 def scene_deposition(
     scene: Scene,
     x: ArrayLike | None = None,
@@ -592,29 +670,17 @@ def scene_deposition(
     channel inlet (default 200 points over the wall).
     """
     length, gap, speed = _channel(scene)
-    a = scene_radius(scene)
-    T = scene.colloidal.T
-    mu = scene.fluid.nu * scene.fluid.rho
-    D_inf = K_B * T / (6.0 * math.pi * mu * a)
-    hydro = scene.physics.wall_hydrodynamics != "none" if wall_hydrodynamics is None else bool(wall_hydrodynamics)
+    a, D_inf, potential, drag_normal = _normal_transport(scene, colloidal, wall_hydrodynamics, gravity)
+    hydro = drag_normal is not None
     factor = hydro if convection_factor is None else bool(convection_factor)
     cutoff = float(scene.physics.wall_hydrodynamics_cutoff)  # the solver's corrections act for h/a < cutoff
-    wall = wall_potential(scene, colloidal)
-    g_normal = float(scene.fluid.gravity[1]) if gravity else 0.0
-    weight_over_kT = -particle_weight(a, scene.particles.rho_p, scene.fluid.rho, g_normal) / (K_B * T)
-
-    def potential(h_b: FloatArray, h_t: FloatArray) -> FloatArray:
-        # W > 0 (gravity along -y) raises the energy away from the bottom wall: +W h there, -W h at the top.
-        return wall(h_b) + wall(h_t) + weight_over_kT * (h_b + a)
-
     inlet = scene_inlet(scene)
     if flux_weighted is not None:
         inlet = replace(inlet, flux_weighted=bool(flux_weighted))
     xs = np.linspace(length / 200.0, length, 200) if x is None else np.asarray(x, dtype=float)
     return channel_deposition(
         xs, gap=gap, mean_velocity=speed, radius=a, D_inf=D_inf, h_sink=scene.physics.H0 * a,
-        inlet=inlet, potential=potential, sub_cells=sub_cells,
-        drag_normal=(lambda r: np.where(r < cutoff, wall_drag_normal(r), 1.0)) if hydro else None,
+        inlet=inlet, potential=potential, sub_cells=sub_cells, drag_normal=drag_normal,
         velocity_factor=(lambda r: np.where(r < cutoff, np.asarray(wall_shear_force_factor(r))
                                             / np.asarray(wall_drag_parallel(r)), 1.0)) if factor else None,
         cells_per_decade=cells_per_decade, steps=steps, max_spacing=max_spacing,
