@@ -323,6 +323,21 @@ void Foam::colloidParticle::brownianKick
     // resolved velocity relaxes along the path and needs no drift).
     const scalar cn = tau*Dc*lambda.perp;
     const scalar ct = tau*Dc*lambda.par;
+
+    // A restoring force is implicit (updateVelocity): it damps the kick by
+    // 1 + r as it damps the drift, r = k tau/zeta_perp (k = -dF/dh; the
+    // stiffness over the drag across the sub-step).  The implicit map
+    // x' = (x + kick)/(1 + r) of a harmonic well then spreads by
+    // 2 D tau/((1 + r)^2 - 1) = (k_B T/k)/(1 + r/2) in steady state: too
+    // narrow, so that fewer particles climb out of a secondary minimum
+    // towards its barrier.  The normal kick is larger by sqrt(1 + r/2): the
+    // spread is k_B T/k at any r (physics.md, Brownian motion).
+    const scalar stiff = wall.dFdh < 0 ? -wall.dFdh*tau*tau/m : 0;
+    if (stiff > 0)
+    {
+        Fb += (Foam::sqrt(1 + 0.5*stiff/(1 + cn)) - 1)*(Fb & n)*n;
+    }
+
     if (lambda.dPerp != 0 && cloud.hydrodynamics().drift())
     {
         Fb -=
@@ -334,7 +349,7 @@ void Foam::colloidParticle::brownianKick
     // implicit part of a restoring colloidal force, as in updateVelocity):
     // the kick (physics.md, Brownian motion: <dx^2> = 2 D tau per direction
     // whatever tau Dc); after the sub-step the drag has relaxed it once more
-    const scalar dn = 1 + cn + (wall.dFdh < 0 ? -wall.dFdh*tau*tau/m : 0);
+    const scalar dn = 1 + cn + stiff;
     const scalar dt = 1 + ct;
     const vector Fbn = (Fb & n)*n;
     Ub_ = (tau/m)*(Fbn/dn + (Fb - Fbn)/dt);
