@@ -168,6 +168,36 @@ def test_near_wall_kicks_reach_the_boltzmann_distribution_of_the_dlvo_energy(sol
     assert np.quantile(h, [0.1, 0.5, 0.9]) == pytest.approx(quantiles, rel=0.05)
 
 
+def test_capture_from_a_secondary_minimum_follows_the_smoluchowski_equation(solver: Path, tmp_path: Path) -> None:
+    """1000 spheres at rest 6 nm from the wall in the secondary minimum of the attachment scene at 0.037 M (a
+    -5 kT well, a 2.9 kT barrier at 1.74 nm; Brenner, gravity, dt = 1 ms, sub-stepped): the share captured by
+    0.25, 0.5 and 1 s is the time-dependent Smoluchowski solution's (physics.deposition.wall_capture_probability:
+    0.106, 0.186 and 0.301), within 3 binomial standard errors. This crossing needs the implicit restoring force's
+    kick enlarged by sqrt(1 + r/2) (physics.md, Brownian motion): without it the well held its particles too
+    tightly (measured with 3000 spheres: -4.5 %; -28 % with four times the sub-steps' energy bound)."""
+    import tomllib
+
+    from pycolloid.physics.deposition import wall_capture_probability
+
+    n = 1000
+    root = Path(__file__).resolve().parents[1]
+    data = tomllib.loads((root / "cases" / "attachment" / "scene.toml").read_text())
+    data.pop("injection")
+    data["colloidal"]["concentration"] = 0.037
+    data["run"].update(end_time=1.0, write_interval=0.25)
+    d = 5e-7
+    data["particles"]["list"] = [{"position": [1e-3 + 1e-4 * (i % 80), d / 2 + 6e-9, 5e-5 + 5e-5 * (i // 80)],
+                                  "diameter": d} for i in range(n)]
+    times = run(data, tmp_path / "well")
+    written = np.array([p.time for p in times])
+    captured = np.array([int(p.adsorbed.sum()) for p in times])
+    theory = wall_capture_probability(Scene.from_dict(data), 6e-9, written)
+    assert len(times[-1]) == n and theory[-1] == pytest.approx(0.301, abs=0.002)
+    for t, k, P in zip(written[1:], captured[1:], theory[1:]):
+        sigma = math.sqrt(n * P * (1 - P))
+        assert abs(k - n * P) <= 3 * sigma, f"t = {t:g} s: {k} captured, {n * P:.1f} +- {sigma:.1f} expected"
+
+
 def test_kicks_do_not_depend_on_the_mesh(solver: Path, tmp_path: Path) -> None:
     """A kick is spent over its whole sub-step across face crossings: on a mesh of 200 nm cells
     (a 31 nm kick crosses a face every few steps) the spheres go where they go in one cell, up to the

@@ -4,6 +4,7 @@ gravity potential) against Leveque's limit, its own refinement, and the interact
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -140,3 +141,41 @@ def test_supply_layer_thickness_misses_the_share_asked_for(scene: Scene) -> None
     assert 5e-6 < t < 20e-6
     shares = dep.supply_layer_share(scene, t, flux_weighted=True, wall_hydrodynamics=True)
     assert max(shares.values()) == pytest.approx(1e-3, rel=1e-2)
+
+
+def _well_scene(concentration: float, **physics_keys: object) -> Scene:
+    """The attachment scene without injection, one particle at rest 6 nm from the bottom wall."""
+    import tomllib
+
+    data = tomllib.loads((ROOT / "cases" / "attachment" / "scene.toml").read_text())
+    data.pop("injection")
+    data["colloidal"]["concentration"] = concentration
+    data["physics"].update(physics_keys)
+    data["particles"]["list"] = [{"position": [0.002, 2.5e-7 + 6e-9, 0.001], "diameter": 5e-7}]
+    return Scene.from_dict(data)
+
+
+def test_capture_without_forces_is_free_diffusion_to_an_absorbing_wall() -> None:
+    """No forces, no wall hydrodynamics, no gravity: P(t) = erfc((h0 - H0 a)/sqrt(4 D t))."""
+    from math import erfc, sqrt
+
+    scene = _well_scene(0.1, van_der_waals="none", double_layer="none", wall_hydrodynamics="none")
+    scene = replace(scene, fluid=replace(scene.fluid, gravity=(0.0, 0.0, 0.0)))
+    a, h0 = 2.5e-7, 50e-9
+    D_inf = physics.stokes_einstein(2 * a, nu=scene.fluid.nu, rho=scene.fluid.rho, T=scene.colloidal.T)
+    times = np.array([1e-6, 1e-5, 1e-4, 1e-3, 1e-2])
+    P = dep.wall_capture_probability(scene, h0, times)
+    exact = np.array([erfc((h0 - scene.physics.H0 * a) / sqrt(4 * D_inf * t)) for t in times])
+    np.testing.assert_allclose(P, exact, rtol=2e-3, atol=1e-6)
+
+
+def test_capture_from_the_secondary_minimum_is_converged_and_falls_with_the_barrier() -> None:
+    times = [0.01, 0.1, 1.0]
+    P = {c: dep.wall_capture_probability(_well_scene(c), 6e-9, times) for c in (0.04, 0.037, 0.035)}
+    for c, p in P.items():
+        assert np.all(np.diff(p) > 0) and 0 < p[0] and p[-1] < 1
+        fine = dep.wall_capture_probability(_well_scene(c), 6e-9, times, cells_per_decade=400, steps=4000)
+        np.testing.assert_allclose(fine, p, rtol=1e-3)  # grid and time steps converged
+    assert P[0.04][-1] > P[0.037][-1] > P[0.035][-1]  # a higher barrier holds the particles longer
+    with pytest.raises(PycolloidError, match="h0"):
+        dep.wall_capture_probability(_well_scene(0.037), 1e-10, times)
