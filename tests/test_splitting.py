@@ -23,7 +23,7 @@ from pycolloid.casegen import write_case
 from pycolloid.errors import SceneError
 from pycolloid.foamenv import run_tool
 from pycolloid.foamfile import read_foam_file
-from pycolloid.physics.deposition import with_concentration
+from pycolloid.physics.deposition import wall_capture_probability, with_concentration
 from pycolloid.results import load_case
 from pycolloid.scene import Scene
 from pycolloid.splitting import WeightedCount, barrier_levels, committor, weighted_count
@@ -133,6 +133,14 @@ def test_splitting_is_unbiased_and_keeps_every_weight(solver: Path, tmp_path: Pa
     s = weighted_count(split.key[split.adsorbed], w[split.adsorbed])
     assert p.total > 40  # enough captures for the comparison (about 90 expected)
     assert abs(s.total - p.total) <= 3 * math.hypot(s.error, p.error), (s, p)
+    # ... and both are the Smoluchowski solution's share (docs/deposition_theory.md, Capture from a secondary
+    # minimum): 0.301 of the 300 by 1 s
+    well = well_scene(300, 0.0, steps=1000)
+    well["colloidal"]["concentration"] = 0.037
+    P = float(wall_capture_probability(Scene.from_dict(well), 6e-9, [1.0])[0])
+    binomial = math.sqrt(300 * P * (1 - P))
+    assert abs(p.total - 300 * P) <= 3 * binomial, (p, 300 * P)
+    assert abs(s.total - 300 * P) <= 3 * math.hypot(s.error, binomial), (s, 300 * P)
     # Copies were made and culled, and shared their ancestors
     assert s.events > s.ancestors
     assert acc["split"] > 0 and acc["culled"] > 0
