@@ -350,6 +350,20 @@ def _interpolate(x: FloatArray, nodes: FloatArray, j: FloatArray, x1: float, x2:
             out[pick] = spline(np.log(np.clip(x[pick] - x1, nodes[lo + 1] - x1, nodes[hi] - x1)))
     return out
 
+def _bdf2(nodes: FloatArray, k: int, n: FloatArray, previous: FloatArray, restart: bool = False
+          ) -> tuple[float, FloatArray]:
+    """(c0, history) of step k of variable-step BDF2 on `nodes`: (c0 n_k - history)/step is the derivative.
+
+    L-stable, so stiff near-wall modes (tiny volumes, fast diffusion) are damped, not left ringing as by
+    Crank-Nicolson. Backward Euler (1, n) for the first step, on a restart, and after a step far longer than
+    the one before: variable-step BDF2 is zero-stable only for step ratios below 1 + sqrt 2.
+    """
+    w = (nodes[k] - nodes[k - 1]) / (nodes[k - 1] - nodes[k - 2]) if k > 1 else math.inf
+    if w > 1.5 or restart:
+        return 1.0, n
+    return (1.0 + 2.0 * w) / (1.0 + w), (1.0 + w) * n - w * w / (1.0 + w) * previous
+
+
 def channel_deposition(
     x: ArrayLike,
     *,
@@ -460,16 +474,8 @@ def channel_deposition(
         gained = 0.0
         if inlet.x2 > inlet.x1:
             gained = max(0.0, min(x_nodes[k], inlet.x2) - max(x_nodes[k - 1], inlet.x1)) / (inlet.x2 - inlet.x1)
-        # BDF2 on the variable steps (backward Euler for the first): L-stable, so the stiff near-wall
-        # modes (tiny u and volumes, fast diffusion) are damped, not left ringing as by Crank-Nicolson.
-        # A step far longer than the one before is taken by backward Euler too: variable-step BDF2
-        # is zero-stable only for step ratios below 1 + sqrt 2.
-        w = dx / (x_nodes[k - 1] - x_nodes[k - 2]) if k > 1 else math.inf
-        if w > 1.5 or x_nodes[k - 1] == inlet.x2:  # restart after the source's end (a kink in x)
-            c0, history = 1.0, n
-        else:
-            c0 = (1.0 + 2.0 * w) / (1.0 + w)
-            history = (1.0 + w) * n - w * w / (1.0 + w) * previous
+        # Restarted after the source's end (a kink in x)
+        c0, history = _bdf2(x_nodes, k, n, previous, restart=x_nodes[k - 1] == inlet.x2)
         ab[1] = c0 * store / dx + diag
         previous = n
         n = solve_banded((1, 1), ab, store / dx * history + source * gained / dx)
@@ -628,12 +634,7 @@ def wall_capture_probability(scene: Scene, h0: float, times: ArrayLike, *, h_max
     previous = n
     for k in range(1, len(t_nodes)):
         dt = t_nodes[k] - t_nodes[k - 1]
-        w = dt / (t_nodes[k - 1] - t_nodes[k - 2]) if k > 1 else math.inf
-        if w > 1.5:  # backward Euler (variable-step BDF2 is zero-stable for step ratios below 1 + sqrt 2)
-            c0, history = 1.0, n
-        else:
-            c0 = (1.0 + 2.0 * w) / (1.0 + w)
-            history = (1.0 + w) * n - w * w / (1.0 + w) * previous
+        c0, history = _bdf2(t_nodes, k, n, previous)
         ab[1] = c0 * width[1:] / dt + diag
         previous = n
         n = solve_banded((1, 1), ab, width[1:] / dt * history)
