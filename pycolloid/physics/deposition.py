@@ -61,6 +61,7 @@ from scipy.interpolate import CubicSpline
 from scipy.linalg import solve_banded
 from scipy.optimize import brentq
 
+from pycolloid.physics.brownian import stokes_einstein
 from pycolloid.physics.constants import K_B
 from pycolloid.physics.dlvo import (
     SurfaceProperties,
@@ -579,7 +580,7 @@ def _normal_transport(scene: Scene, colloidal: bool = True, wall_hydrodynamics: 
     Brenner's lambda_perp below physics.wall_hydrodynamics_cutoff (None: no wall hydrodynamics)."""
     a = scene_radius(scene)
     T = scene.colloidal.T
-    D_inf = K_B * T / (6.0 * math.pi * scene.fluid.nu * scene.fluid.rho * a)
+    D_inf = stokes_einstein(2.0 * a, nu=scene.fluid.nu, rho=scene.fluid.rho, T=T)
     hydro = scene.physics.wall_hydrodynamics != "none" if wall_hydrodynamics is None else bool(wall_hydrodynamics)
     cutoff = float(scene.physics.wall_hydrodynamics_cutoff)  # the solver's corrections act for h/a < cutoff
     wall = wall_potential(scene, colloidal)

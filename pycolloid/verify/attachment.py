@@ -214,15 +214,15 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
 
 def _variance_shares(path: Path, table: Any) -> dict[float, float]:
     """attachment.splitting_variance: {"concentration" = share}, each share > 0."""
-    accepted = 'a table of concentration = share > 0, e.g. { "0.03" = 0.25 }'
-    if not isinstance(table, dict):
-        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}")
-    try:
-        shares = {float(c): float(v) for c, v in table.items()}
-    except (TypeError, ValueError):
-        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}") from None
-    if not all(v > 0 for v in shares.values()):
-        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: {accepted}")
+    shares: dict[float, float] | None = None
+    if isinstance(table, dict):
+        try:
+            shares = {float(c): float(v) for c, v in table.items()}
+        except (TypeError, ValueError):
+            pass
+    if shares is None or not all(v > 0 for v in shares.values()):
+        raise PycolloidError(f"{path}: attachment.splitting_variance = {table!r}; accepted: a table of "
+                             'concentration = share > 0, e.g. { "0.03" = 0.25 }')
     return shares
 
 
