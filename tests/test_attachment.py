@@ -43,24 +43,36 @@ def test_study_file_is_a_study_and_sweeps_down_to_the_barrier() -> None:
     fav = {p.wall: p.theory["continuum"] for p in points if p.concentration == s.favourable}
     lowest = min(p.theory["continuum"] / fav[p.wall] for p in points)
     assert 1e-3 <= lowest <= 1e-2  # down to where alpha ~ 1e-3
+    area = attachment.stretch(points[0].scene).area
+
+    def relative_error(p: attachment.Point, window: float) -> float:
+        # A weighted count (importance splitting, below splitting_below) has splitting_variance of Poisson's
+        variance = s.variance_share(p.concentration) if p.splitting else 1.0
+        return math.sqrt(variance / (p.theory["continuum"] * area * window))
+
+    favourable_error = {p.wall: relative_error(p, p.window) for p in points if p.concentration == s.favourable}
     checked = 0
     for p in points:
         window = p.end - p.t0
         assert window / (2 * s.write_interval) == pytest.approx(round(window / (2 * s.write_interval)))
         assert p.t0 % s.write_interval == pytest.approx(0.0, abs=1e-9)
-        expected = p.theory["continuum"] * attachment.stretch(p.scene).area * window
         alpha = p.theory["continuum"] / fav[p.wall]
-        # A weighted count (importance splitting, below splitting_below) has splitting_variance of Poisson's
-        variance = s.variance_share(p.concentration) if p.splitting else 1.0
         assert bool(p.splitting) == (alpha < s.splitting_below) and bool(p.splitting) == p.scene.physics.splitting
-        if window < s.max_window:  # the window reaches the target error at the expected rate
+        if window >= s.max_window:
+            continue
+        # The window reaches the target error at the expected rate: the favourable count its own, the others
+        # alpha's (their own error combined with the favourable count's) ...
+        if p.concentration == s.favourable:
+            target, carried = s.favourable_error, 0.0
+        else:
             target = s.target_error if alpha >= attachment.ALPHA_PRECISE else s.target_error_low
-            assert math.sqrt(variance / expected) <= target * (1 + 1e-9)
-            # ... and is the shortest that does: two writes fewer miss it (or hit the minimum window)
-            shorter = window - 2 * s.write_interval
-            if shorter >= s.min_window:
-                assert math.sqrt(variance / (expected * shorter / window)) > target
-            checked += 1
+            carried = favourable_error[p.wall]
+        assert math.hypot(relative_error(p, window), carried) <= target * (1 + 1e-9)
+        # ... and is the shortest that does: two writes fewer miss it (or hit the minimum window)
+        shorter = window - 2 * s.write_interval
+        if shorter >= s.min_window:
+            assert math.hypot(relative_error(p, shorter), carried) > target
+        checked += 1
     assert checked >= len(points) // 2  # most windows are sized by their error, not by the cap
 
 
@@ -130,6 +142,17 @@ def test_a_bad_variance_table_is_refused_naming_the_key(tmp_path: Path, table: o
     bad.write_text(text.replace(line, f"splitting_variance = {value}").replace(
         "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
     with pytest.raises(attachment.PycolloidError, match="attachment.splitting_variance.*accepted"):
+        attachment.settings(full=True, path=bad)
+
+
+@pytest.mark.parametrize("value", [0.0, 0.042, 0.1])
+def test_a_favourable_error_that_leaves_alpha_nothing_is_refused(tmp_path: Path, value: float) -> None:
+    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
+    line = next(ln for ln in text.splitlines() if ln.startswith("favourable_error"))
+    bad = tmp_path / "attachment.toml"
+    bad.write_text(text.replace(line, f"favourable_error = {value}").replace(
+        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    with pytest.raises(attachment.PycolloidError, match="attachment.favourable_error.*accepted.*target_error"):
         attachment.settings(full=True, path=bad)
 
 

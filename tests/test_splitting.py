@@ -151,3 +151,38 @@ def test_splitting_is_unbiased_and_keeps_every_weight(solver: Path, tmp_path: Pa
     np.testing.assert_allclose(w * float(factor) ** split.extra["level"], 1.0, rtol=1e-12)
     # Every copy's ancestor is one of the 300 originals (the plain run has the same ids)
     assert set(split.key.tolist()) <= set(plain.key.tolist())
+
+
+@pytest.mark.solver
+def test_parking_the_adsorbed_particles_changes_no_result(solver: Path, tmp_path: Path) -> None:
+    """The solver takes adsorbed particles out of the step's loops (colloidCloud::parkAdsorbed) and puts them
+    back for every write: bit-identical to keeping them (particleProperties parkAdsorbed false) at every write,
+    the adsorbed copies of a split run included.  300 particles in the 0.037 M well, 0.3 s, written every 0.1 s
+    (so parked particles are written, put back and parked again)."""
+    runs = {}
+    for park in ("true", "false"):
+        data = well_scene(300, 0.0, steps=300)
+        data["colloidal"]["concentration"] = 0.037
+        data["run"]["write_interval"] = 100 * data["run"]["dt"]
+        levels = barrier_levels(Scene.from_dict(data), 64, radius=RADIUS)
+        assert levels is not None
+        data["physics"].update(levels.physics_keys())
+        case = tmp_path / f"park-{park}"
+        write_case(Scene.from_dict(data), case)
+        path = case / "constant" / "particleProperties"
+        path.write_text(path.read_text() + f"\nparkAdsorbed {park};\n")
+        run_tool(["blockMesh"], case, "blockMesh")
+        run_tool(["colloidalFoam"], case, "colloidalFoam")
+        runs[park] = load_case(case)
+    assert len(runs["true"]) == len(runs["false"]) == 4  # 0, 0.1, 0.2, 0.3 s
+    for i in range(1, 4):  # (0: the seeded particles)
+        parked, kept = runs["true"][i], runs["false"][i]
+        order_p = np.lexsort((parked.extra["branch"], parked.key))
+        order_k = np.lexsort((kept.extra["branch"], kept.key))
+        assert np.array_equal(parked.key[order_p], kept.key[order_k])
+        assert np.array_equal(parked.positions[order_p], kept.positions[order_k])
+        assert np.array_equal(parked.U[order_p], kept.U[order_k])
+        assert np.array_equal(parked.adsorbed[order_p], kept.adsorbed[order_k])
+        assert np.array_equal(parked.extra["weight"][order_p], kept.extra["weight"][order_k])
+    last = runs["true"][-1]
+    assert int(last.adsorbed.sum()) > 50  # the parking was exercised: adsorbed copies by 0.3 s

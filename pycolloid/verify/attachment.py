@@ -156,8 +156,9 @@ class Settings:
     transient: float
     fill_deficit: float
     write_interval: float
-    target_error: float
-    target_error_low: float
+    target_error: float  #: α's relative standard error aimed at where α >= ALPHA_PRECISE ...
+    target_error_low: float  #: ... and below
+    favourable_error: float  #: the favourable count's, aimed at: α's error carries it (_point_target)
     min_window: float
     max_window: float
     plain: dict[str, float]
@@ -200,11 +201,16 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
         raise PycolloidError(f"{path}: attachment.favourable = {fav:g}: not one of the swept concentrations "
                              f"{conc}; accepted: one of them")
     fixed = dict(study.set) if full else {**study.set, **dict(quick.get("set", {}))}
+    target = float(table["target_error"])
+    favourable_error = float(table.get("favourable_error", 0.5 * target))
+    if not 0 < favourable_error < target:
+        raise PycolloidError(f"{path}: attachment.favourable_error = {favourable_error:g}; accepted: a relative "
+                             f"error between 0 and target_error = {target:g} (alpha's error carries it)")
     return Settings(
         scene_path=study.scene, fixed=fixed, concentrations=conc, gravities=grav, favourable=fav,
         transient=float(table["transient"]), fill_deficit=float(table["fill_deficit"]),
         write_interval=float(quick["write_interval"] if not full else table["write_interval"]),
-        target_error=float(table["target_error"]), target_error_low=float(table["target_error_low"]),
+        target_error=target, target_error_low=float(table["target_error_low"]), favourable_error=favourable_error,
         min_window=window or float(table["min_window"]), max_window=window or float(table["max_window"]),
         plain=plain, full=full, splitting_below=float((quick if not full else table).get("splitting_below", 0.0)),
         splitting_gain=float(table.get("splitting_gain", 1024.0)),
@@ -435,14 +441,23 @@ class Point:
         return self.steady_z <= SIGMAS and self.window > 0
 
 
-def _window(expected_rate: float, alpha: float, s: Settings, variance: float = 1.0) -> float:
-    """Counting window [s]: enough for the target error at the expected capture rate, in whole write pairs;
-    variance: a weighted count's per expected capture, as a share of Poisson's."""
-    target = s.target_error if alpha >= ALPHA_PRECISE else s.target_error_low
+def _window(expected_rate: float, target: float, s: Settings, variance: float = 1.0) -> float:
+    """Counting window [s]: enough for the relative standard error target at the expected capture rate, in whole
+    write pairs; variance: a weighted count's per expected capture, as a share of Poisson's."""
     need = variance / (target**2 * max(expected_rate, 1e-300))
     pair = 2 * s.write_interval
     w = min(max(need, s.min_window), s.max_window)
     return pair * math.ceil(w / pair - 1e-9)
+
+
+def _point_target(alpha: float, favourable_error: float, s: Settings) -> float:
+    """The relative error a point's own count aims at: α = j / j_fav has the two counts' errors combined,
+    so the point gets what α's target leaves after the favourable count's, sqrt(target² − favourable²)."""
+    target = s.target_error if alpha >= ALPHA_PRECISE else s.target_error_low
+    if favourable_error >= target:  # (a favourable window cut short by max_window)
+        raise PycolloidError(f"the favourable count's planned error {favourable_error:.3g} leaves nothing of "
+                             f"alpha's target error {target:g}; accepted: a longer attachment.max_window")
+    return math.sqrt(target**2 - favourable_error**2)
 
 
 def plan(s: Settings) -> list[Point]:
@@ -459,7 +474,9 @@ def plan(s: Settings) -> list[Point]:
             favourable[wall] = th
         points.append(Point(float(c), wall, list(g), scene, data, counting_start(scene, s), 0.0, th))
     st = stretch(points[0].scene)
-    for p in points:
+    # The favourable points first: their planned errors set the others' targets
+    favourable_error: dict[str, float] = {}
+    for p in sorted(points, key=lambda p: not math.isclose(p.concentration, s.favourable)):
         alpha = p.theory["continuum"] / favourable[p.wall]["continuum"]
         variance = 1.0
         levels = barrier_levels(p.scene, s.splitting_gain) if alpha < s.splitting_below else None
@@ -469,7 +486,14 @@ def plan(s: Settings) -> list[Point]:
             p.splitting = (f"{levels.count} levels, h = {levels.outer * 1e9:.2f}–{levels.inner * 1e9:.2f} nm, "
                            f"factor {levels.factor}")
             variance = s.variance_share(p.concentration)
-        p.end = p.t0 + _window(p.theory["continuum"] * st.area, alpha, s, variance)
+        rate = p.theory["continuum"] * st.area
+        if math.isclose(p.concentration, s.favourable):
+            p.end = p.t0 + _window(rate, s.favourable_error, s)
+            favourable_error[p.wall] = 1 / math.sqrt(rate * p.window)
+        else:  # (a fixed window, the quick variant's, aims at nothing)
+            fixed = s.min_window == s.max_window
+            target = s.target_error if fixed else _point_target(alpha, favourable_error[p.wall], s)
+            p.end = p.t0 + _window(rate, target, s, variance)
         for key, value in (("run.end_time", p.end), ("injection.end", p.end), ("run.write_interval", s.write_interval)):
             *parents, last = key.split(".")
             table = p.data

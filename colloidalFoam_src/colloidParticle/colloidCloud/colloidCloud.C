@@ -160,7 +160,8 @@ Foam::colloidCloud::colloidCloud
     ),
     reachExpected_(false),
     sortInterval_(particleProperties_.getOrDefault<label>("sortInterval", 10)),
-    sortMin_(particleProperties_.getOrDefault<label>("sortMin", 1000))
+    sortMin_(particleProperties_.getOrDefault<label>("sortMin", 1000)),
+    parkAdsorbed_(particleProperties_.getOrDefault("parkAdsorbed", true))
 {
     if (rhop_ <= 0 || e_ < 0 || e_ > 1 || mu_ < 0 || mu_ > 1)
     {
@@ -372,7 +373,10 @@ void Foam::colloidCloud::reduceStepTotals(const label nCollisions)
     totals[1] = nCollisions;
     const FixedList<scalar, nAccounting> counts
     (
-        accounting_.localSums(size(), deposition_.localAdsorbed())
+        accounting_.localSums
+        (
+            size() + parked_.size(), deposition_.localAdsorbed()
+        )
     );
     forAll(counts, k)
     {
@@ -620,6 +624,11 @@ if (coupling_.twoWay())
         accounting_.countCollisions(nCollisions);
     }
 
+    if (parksAdsorbed())
+    {
+        parkAdsorbed();
+    }
+
     reduceStepTotals(nCollisions);
     accounting_.check("the end of the time step");
     deposition_.write(accounting_);
@@ -650,6 +659,33 @@ void Foam::colloidCloud::moveCopies
 }
 
 
+void Foam::colloidCloud::parkAdsorbed()
+{
+    // (Removing the iterator's own particle is safe: the list's iterator
+    // keeps its neighbours, as Cloud::move's deleteParticle relies on)
+    for (colloidParticle& p : *this)
+    {
+        if (p.adsorbed())
+        {
+            parked_.append(this->remove(&p));
+        }
+    }
+}
+
+
+void Foam::colloidCloud::unpark() const
+{
+    // The cloud's list is the cloud's state, not the const interface's: a
+    // write (const) reads it whole
+    // (Not removeHead: v1912's leaves the list's head on its last link)
+    colloidCloud& self = const_cast<colloidCloud&>(*this);
+    for (colloidParticle& p : parked_)
+    {
+        self.addParticle(parked_.remove(&p));
+    }
+}
+
+
 void Foam::colloidCloud::report() const
 {
     Info<< "Cloud: particles " << accounting_.inDomain()
@@ -676,5 +712,6 @@ bool Foam::colloidCloud::writeObject
 {
     accounting_.check("a write");
     accounting_.write();
+    unpark();
     return Cloud<colloidParticle>::writeObject(fmt, ver, cmp, valid);
 }

@@ -190,6 +190,10 @@ class colloidCloud
         const label sortInterval_;
         const label sortMin_;
 
+        //- Adsorbed particles are parked (parkAdsorbed; particleProperties
+        //  parkAdsorbed, default true: false only to measure what it saves)
+        const bool parkAdsorbed_;
+
         //- Buffers of sortByCell
         List<colloidParticle*> sorted_;
 
@@ -197,6 +201,12 @@ class colloidCloud
         //  build, kept while the flow is frozen
         autoPtr<interpolationCellPoint<vector>> UInterp_;
         labelList cellStart_;
+
+        //- Adsorbed particles taken out of the cloud's list (parkAdsorbed):
+        //  they never move again, and while nothing reads them per step the
+        //  step's loops need not visit them.  Put back for every write
+        //  (writeObject: written, and read back, as any particle)
+        mutable IDLList<colloidParticle> parked_;
 
 
     // Private Member Functions
@@ -228,6 +238,25 @@ class colloidCloud
         //- Set every particle's particle-particle colloidal force Fp
         //  (physics.md, Sphere-sphere forces) from the current positions
         void pairForces();
+
+        //- Whether adsorbed particles can be parked: no particle-particle
+        //  forces or collisions, the only physics that reads them after
+        //  they adsorbed
+        bool parksAdsorbed() const
+        {
+            return
+                parkAdsorbed_
+             && !collision_->active() && !colloidal_.particleParticle();
+        }
+
+        //- Move the adsorbed particles of the cloud's list to parked_ (at
+        //  the end of a step: the next steps' loops run over the mobile
+        //  ones alone; the random draws go by identity, so nothing else
+        //  changes)
+        void parkAdsorbed();
+
+        //- Put the parked particles back at the end of the cloud's list
+        void unpark() const;
 
         //- Relink the particles in the order of their cells (counting sort,
         //  or a comparison sort for few particles on a large mesh)
