@@ -20,10 +20,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+#: The scene's [physics] keys of importance splitting: on, outer and inner level gaps [m], levels, factor
+PHYSICS_KEYS = ("splitting", "splitting_outer", "splitting_inner", "splitting_levels", "splitting_factor")
+
 if TYPE_CHECKING:
     from pycolloid.scene import Scene
 
-__all__ = ["Levels", "WeightedCount", "barrier_levels", "committor", "weighted_count"]
+__all__ = ["PHYSICS_KEYS", "Levels", "WeightedCount", "barrier_levels", "committor", "weighted_count"]
 
 
 @dataclass(frozen=True)
@@ -41,9 +44,8 @@ class Levels:
         return self.factor**self.count
 
     def physics_keys(self) -> dict[str, Any]:
-        """The scene's [physics] keys that switch it on with these levels."""
-        return {"splitting": True, "splitting_outer": self.outer, "splitting_inner": self.inner,
-                "splitting_levels": self.count, "splitting_factor": self.factor}
+        """The scene's [physics] keys that switch it on with these levels (PHYSICS_KEYS, in order)."""
+        return dict(zip(PHYSICS_KEYS, (True, self.outer, self.inner, self.count, self.factor), strict=True))
 
 
 @dataclass(frozen=True)

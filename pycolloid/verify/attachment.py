@@ -107,6 +107,7 @@ from pycolloid.errors import PycolloidError
 from pycolloid.physics import deposition as dep
 from pycolloid.results import load_case, solver_cpu_time
 from pycolloid.scene import Scene
+from pycolloid.splitting import PHYSICS_KEYS as SPLITTING_KEYS
 from pycolloid.splitting import WeightedCount, barrier_levels, weighted_count
 from pycolloid.study import load_study, particle_steps, plan_study
 from pycolloid.verify.common import (
@@ -509,7 +510,7 @@ def unsplit_point(split: Point) -> Point:
     import copy
 
     data = copy.deepcopy(split.data)
-    for key in ("splitting", "splitting_outer", "splitting_inner", "splitting_levels", "splitting_factor"):
+    for key in SPLITTING_KEYS:
         data["physics"].pop(key, None)
     end = 0.5 * (split.t0 + split.end)
     data["run"].update(end_time=end, write_interval=0.5 * float(data["run"]["write_interval"]))
