@@ -803,16 +803,25 @@ _STEP_TIMES = re.compile(r"^Time = ([0-9.eE+-]+)\s*$.*?^ExecutionTime = ([0-9.eE
 
 
 def solver_cpu_times(case_dir: str | os.PathLike[str]) -> tuple[np.ndarray, np.ndarray]:
-    """(simulated time, solver CPU time) [s] after each step, from log.colloidalFoam (empty if none)."""
+    """(simulated time, solver CPU time) [s] after each step, from log.colloidalFoam (empty if none).
+
+    A resumed case's log holds every run, each counting its ExecutionTime from 0: the CPU time carries on
+    from the run before (the sum over the runs)."""
     try:
         text = (Path(case_dir) / "log.colloidalFoam").read_text(errors="replace")
     except OSError:
         return np.zeros(0), np.zeros(0)
     pairs = np.array(_STEP_TIMES.findall(text), dtype=float).reshape(-1, 2)
-    return pairs[:, 0], pairs[:, 1]
+    cpu = pairs[:, 1]
+    restarts = np.flatnonzero(np.diff(cpu) < 0) + 1
+    carried = np.zeros_like(cpu)
+    for i in restarts:
+        carried[i:] += cpu[i - 1]
+    return pairs[:, 0], cpu + carried
 
 
 def solver_cpu_time(case_dir: str | os.PathLike[str]) -> float:
-    """The solver's last reported ExecutionTime [s] (its CPU time), nan if none."""
+    """The solver's CPU time [s]: its last reported ExecutionTime, summed over a resumed case's runs; nan if
+    none."""
     _, cpu = solver_cpu_times(case_dir)
     return float(cpu[-1]) if len(cpu) else math.nan

@@ -121,16 +121,36 @@ def test_the_plain_run_has_the_same_concentration_over_the_whole_gap() -> None:
     assert plain.t0 == fav.t0 and plain.end - plain.t0 >= float(s.plain["window"])
 
 
-def test_the_splitting_check_runs_the_first_half_without_splitting() -> None:
+def test_the_splitting_check_runs_the_start_of_the_window_without_splitting() -> None:
     s = attachment.settings(full=True)
     split = next(p for p in attachment.plan(s) if p.wall == "bottom" and math.isclose(p.concentration, s.splitting_check))
     assert split.scene.physics.splitting and s.variance_share(split.concentration) < 1
-    unsplit = attachment.unsplit_point(split)
-    assert not unsplit.scene.physics.splitting and unsplit.t0 == split.t0
-    assert unsplit.end == pytest.approx(0.5 * (split.t0 + split.end)) and unsplit.scene.run.end_time == unsplit.end
-    # Its own halves fall on writes (measure needs writes at t0, the middle and the end)
-    for t in (unsplit.t0, 0.5 * (unsplit.t0 + unsplit.end), unsplit.end):
-        assert t / unsplit.scene.run.write_interval == pytest.approx(round(t / unsplit.scene.run.write_interval))
+    assert 0 < s.splitting_check_window < split.window
+    for window, end in ((s.splitting_check_window, split.t0 + s.splitting_check_window),
+                        (0.0, 0.5 * (split.t0 + split.end))):  # 0: the first half
+        unsplit = attachment.unsplit_point(split, window)
+        assert not unsplit.scene.physics.splitting and unsplit.t0 == split.t0
+        assert unsplit.end == pytest.approx(end) and unsplit.scene.run.end_time == unsplit.end
+        # Its own halves fall on its writes, and its end on one of the split run's (measure needs writes at t0,
+        # the middle and the end)
+        for t in (unsplit.t0, 0.5 * (unsplit.t0 + unsplit.end), unsplit.end):
+            assert t / unsplit.scene.run.write_interval == pytest.approx(round(t / unsplit.scene.run.write_interval))
+        for t in (split.t0, 0.5 * (split.t0 + unsplit.end), unsplit.end):
+            assert t / split.scene.run.write_interval == pytest.approx(round(t / split.scene.run.write_interval))
+    with pytest.raises(attachment.PycolloidError, match="splitting_check_window.*longer.*accepted"):
+        attachment.unsplit_point(split, split.window + 30.0)
+
+
+@pytest.mark.parametrize("window", [-30.0, 45.0, "long"])
+def test_a_bad_check_window_is_refused_naming_the_key(tmp_path: Path, window: object) -> None:
+    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
+    line = next(ln for ln in text.splitlines() if ln.startswith("splitting_check_window"))
+    value = f'"{window}"' if isinstance(window, str) else repr(window)
+    bad = tmp_path / "attachment.toml"
+    bad.write_text(text.replace(line, f"splitting_check_window = {value}").replace(
+        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    with pytest.raises(attachment.PycolloidError, match="attachment.splitting_check_window.*accepted"):
+        attachment.settings(full=True, path=bad)
 
 
 @pytest.mark.parametrize("table", [0.25, {"0.03": -1.0}, {"low": 0.25}])

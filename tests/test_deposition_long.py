@@ -17,7 +17,7 @@ from pycolloid import foamfile
 from pycolloid.casegen import write_case
 from pycolloid.errors import PycolloidError, SceneError
 from pycolloid.foamenv import run_tool
-from pycolloid.results import load_case, solver_cpu_times
+from pycolloid.results import load_case, solver_cpu_time, solver_cpu_times
 from pycolloid.scene import Scene
 from pycolloid.supply import leak_share, poiseuille_flux_below, supply_layer
 from pycolloid.verify import deposition_long
@@ -219,6 +219,18 @@ def test_cost_per_second_reads_the_second_half_of_the_log(tmp_path: Path) -> Non
     t, cpu = solver_cpu_times(tmp_path)
     assert list(t) == [1, 2, 3, 4] and list(cpu) == [0.5, 1.0, 4.0, 7.0]
     assert deposition_long.cost_per_second(tmp_path) == pytest.approx(3.0)  # from t = 2 s (half of 4 s) on
+
+
+def test_a_resumed_case_sums_the_cpu_time_of_its_runs(tmp_path: Path) -> None:
+    """A resumed case's log holds each run, each counting ExecutionTime from 0: the CPU time carries on."""
+    def run_log(steps: list[tuple[float, float]]) -> str:
+        return "Starting time loop\n\n" + "".join(
+            f"Time = {t:g}\n\nCloud: particles 1\nExecutionTime = {cpu:g} s  ClockTime = 1 s\n\n" for t, cpu in steps)
+    (tmp_path / "log.colloidalFoam").write_text(run_log([(1, 2.0), (2, 4.0)]) + run_log([(2.5, 0.5), (3, 1.5)])
+                                                + run_log([(3.5, 0.25)]))
+    t, cpu = solver_cpu_times(tmp_path)
+    assert list(t) == [1, 2, 2.5, 3, 3.5] and list(cpu) == [2.0, 4.0, 4.5, 5.5, 5.75]
+    assert solver_cpu_time(tmp_path) == 5.75
 
 
 def test_the_window_starts_after_the_leveque_transit() -> None:

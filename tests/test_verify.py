@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import subprocess
 import sys
 import time
@@ -29,6 +30,7 @@ from pycolloid.verify.particle_collision import conservation
 from pycolloid.verify.wall_collision import collide, contact_check
 
 QUICK_BUDGET = 600.0  # s
+ROOT = Path(__file__).resolve().parents[1]
 #: The experiments the quick suite runs here: attachment's quick variant (3 minutes) and deposition_long's
 #: (1 minute) have their own tests (tests/test_attachment.py, tests/test_deposition_long.py), which run them once.
 SUITE = [name for name in EXPERIMENTS if name not in ("attachment", "deposition_long")]
@@ -354,3 +356,31 @@ def test_resume_keeps_finished_cases_and_rewrites_changed_ones(solver: Path, tmp
     runs = run_cases([changed], resume=True)
     assert runs[changed.name].ok and log.stat().st_mtime_ns != stamp
     assert not (tmp_path / "cases" / "full").exists()
+
+
+@pytest.mark.solver
+def test_a_stopped_batch_keeps_the_time_its_cases_spent(solver: Path, tmp_path: Path) -> None:
+    """Ctrl-C on a batch (two cases at once): each solver writes its time and stops, and the wall time it spent
+    is recorded, so that the resumed run's cost column adds to it rather than starting from 0."""
+    script = f"""
+import tomllib
+from pathlib import Path
+from pycolloid.batch import CaseJob, run_cases
+data = tomllib.loads(Path({str(ROOT / "cases" / "attachment" / "scene.toml")!r}).read_text())
+data["run"].update(end_time=60.0, write_interval=1.0)
+data["injection"]["end"] = 60.0
+run_cases([CaseJob(n, data, Path({str(tmp_path)!r}) / n) for n in ("a", "b")], workers=2)
+"""
+    proc = subprocess.Popen([sys.executable, "-c", script])
+    logs = [tmp_path / n / "log.colloidalFoam" for n in ("a", "b")]
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not all(
+            log.is_file() and log.read_text(errors="replace").count("\nTime = ") > 200 for log in logs):
+        time.sleep(0.5)
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(timeout=120) != 0  # the batch re-raises the interruption
+    for log in logs:
+        spent = json.loads((log.parent / "verify-wall-time.json").read_text())["wall_time"]
+        assert spent > 2.0  # the solver ran for more than the 2 s before the signal
+        assert "Time = 60" not in log.read_text()  # stopped, not finished

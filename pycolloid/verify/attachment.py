@@ -54,7 +54,7 @@ How rare events are made affordable without changing what is measured
   with a quarter of the weight per level gained, a roulette on the way
   back.  This one does change what is counted (weights), not its mean; the
   full variant checks it against the same point without splitting over the
-  first half of the window (``splitting_check``).  A split point's window is
+  start of the window (``splitting_check``, ``splitting_check_window``).  A split point's window is
   sized by the variance share measured at its concentration
   (``splitting_variance``).
 
@@ -170,8 +170,10 @@ class Settings:
     splitting_below: float = 0.0
     splitting_gain: float = 1024.0
     splitting_variance: dict[float, float] = field(default_factory=dict)
-    #: The concentration whose bottom-wall point also runs without splitting, to check it is unbiased (0: none)
+    #: The concentration whose bottom-wall point also runs without splitting, to check it is unbiased (0: none),
+    #: over this long a start of its window [s] (0: the first half)
     splitting_check: float = 0.0
+    splitting_check_window: float = 0.0
 
     def variance_share(self, concentration: float) -> float:
         """A split point's variance per expected capture as a share of Poisson's: the measured one of its
@@ -216,7 +218,18 @@ def settings(full: bool, path: Path = STUDY_FILE) -> Settings:
         plain=plain, full=full, splitting_below=float((quick if not full else table).get("splitting_below", 0.0)),
         splitting_gain=float(table.get("splitting_gain", 1024.0)),
         splitting_variance=_variance_shares(path, table.get("splitting_variance", {})),
-        splitting_check=float(table.get("splitting_check", 0.0)) if full else 0.0)
+        splitting_check=float(table.get("splitting_check", 0.0)) if full else 0.0,
+        splitting_check_window=_check_window(path, table, float(table["write_interval"])))
+
+
+def _check_window(path: Path, table: Any, write_interval: float) -> float:
+    """attachment.splitting_check_window: 0, or whole pairs of writes (the check's halves fall on writes)."""
+    window = table.get("splitting_check_window", 0.0)
+    pairs = window / (2 * write_interval) if isinstance(window, int | float) else -1.0
+    if pairs < 0 or abs(pairs - round(pairs)) > 1e-9:
+        raise PycolloidError(f"{path}: attachment.splitting_check_window = {window!r}; accepted: 0 (the first half "
+                             f"of the window) or a multiple of 2 x write_interval = {2 * write_interval:g} s")
+    return float(window)
 
 
 def _variance_shares(path: Path, table: Any) -> dict[float, float]:
@@ -504,15 +517,19 @@ def plan(s: Settings) -> list[Point]:
     return points
 
 
-def unsplit_point(split: Point) -> Point:
-    """The same point without importance splitting over the first half of its window (written twice as often,
-    so that this half has halves of its own): compared with the split run's first half."""
+def unsplit_point(split: Point, window: float = 0.0) -> Point:
+    """The same point without importance splitting over the first `window` seconds of its window (0: the first
+    half; written twice as often, so that it has halves of its own): compared with the split run over the same
+    stretch of time."""
     import copy
 
     data = copy.deepcopy(split.data)
     for key in SPLITTING_KEYS:
         data["physics"].pop(key, None)
-    end = 0.5 * (split.t0 + split.end)
+    end = split.t0 + window if window else 0.5 * (split.t0 + split.end)
+    if end > split.end + 1e-9:
+        raise PycolloidError(f"attachment.splitting_check_window = {window:g} s: longer than the split point's "
+                             f"window ({split.window:g} s); accepted: at most that")
     data["run"].update(end_time=end, write_interval=0.5 * float(data["run"]["write_interval"]))
     data["injection"]["end"] = end
     return replace(split, scene=Scene.from_dict(data, source=split.scene.source), data=data, end=end, splitting="")
@@ -592,7 +609,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         jobs["plain"] = (plain, CaseJob(f"plain_c{s.favourable:g}", plain.data, root / f"plain_c{s.favourable:g}"))
     split = next((p for p in points if p.splitting and p.wall == "bottom"
                   and math.isclose(p.concentration, s.splitting_check)), None)
-    unsplit = unsplit_point(split) if split is not None else None
+    unsplit = unsplit_point(split, s.splitting_check_window) if split is not None else None
     if unsplit is not None:
         jobs["unsplit"] = (unsplit, CaseJob(f"unsplit_{unsplit.name}", unsplit.data, root / f"unsplit_{unsplit.name}"))
     # The longest first (steps, weighted by the expected cost of a barrier): the cores stay busy to the end
@@ -611,6 +628,10 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         p.cpu_time = solver_cpu_time(j.case_dir)
         if key != "plain":
             measure(p, j.case_dir)  # the unsplit point too: its bottom wall
+    split_part = None  # the split run over the unsplit one's stretch of time
+    if split is not None and unsplit is not None and split.ok:
+        split_part = replace(split, end=unsplit.end)
+        measure(split_part, jobs[split.name][1].case_dir)
     plains: dict[str, Point] = {}
     if plain is not None:
         plains = {w: replace(plain, wall=w) for w in WALLS}
@@ -623,8 +644,8 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     _costs(result, points, list(plains.values())[:1] + ([unsplit] if unsplit is not None else []))
     if plains:
         _unbiased(result, fav, plains)
-    if split is not None and unsplit is not None:
-        _split_unbiased(result, split, unsplit)
+    if split is not None and unsplit is not None and split_part is not None:
+        _split_unbiased(result, split, split_part, unsplit)
     else:
         result.notes.append("The quick variant has no plain run; the full one compares the accelerated set-up "
                             f"with a plain run (whole gap, dt = {float(s.plain['dt']):g} s) at {s.favourable:g} M.")
@@ -816,25 +837,25 @@ def _unbiased(result: ExperimentResult, fav: dict[str, Point], plain: dict[str, 
                                      "injection over the whole gap, both walls in one run, small dt."))
 
 
-def _split_unbiased(result: ExperimentResult, split: Point, unsplit: Point) -> None:
-    """Importance splitting against the same point without it over the first half of the split run's window:
-    the weighted and the plain count agree within 3 combined errors."""
-    half = split.halves[0]
-    ok = split.ok and unsplit.ok and half.total > 0 and unsplit.captures > 0
-    diff = half.total / unsplit.captures - 1 if ok else math.nan
-    sigma = math.hypot(half.error / half.total, unsplit.error) if ok else math.nan
+def _split_unbiased(result: ExperimentResult, split: Point, split_part: Point, unsplit: Point) -> None:
+    """Importance splitting against the same point without it over the same start of the window (split_part:
+    the split run measured over it): the weighted and the plain count agree within 3 combined errors."""
+    part = split_part
+    ok = part.ok and unsplit.ok and part.captures > 0 and unsplit.captures > 0
+    diff = part.captures / unsplit.captures - 1 if ok else math.nan
+    sigma = math.hypot(part.error, unsplit.error) if ok else math.nan
     window = f"{unsplit.t0:g}–{unsplit.end:g} s"
     result.check(f"unbiased: importance splitting at {split.concentration:g} M (bottom wall) against no splitting",
                  ok and abs(diff) <= SIGMAS * sigma, f"{diff:+.2%} ({abs(diff) / sigma:.2f} σ)" if ok else "not measured",
-                 f"within {SIGMAS:g} combined standard errors", f"{window}: split {half.total:.4g} ± {half.error:.2g} "
-                 f"({half.events} events); unsplit {_captures_text(unsplit)}, CPU {unsplit.cpu_time:.0f} s")
+                 f"within {SIGMAS:g} combined standard errors", f"{window}: split {_captures_text(part)}; unsplit "
+                 f"{_captures_text(unsplit)}, CPU {unsplit.cpu_time:.0f} s")
     result.data["splitting_check"] = {"concentration": split.concentration, "window": [unsplit.t0, unsplit.end],
-                                      "split": [half.total, half.error], "unsplit": [unsplit.captures,
+                                      "split": [part.captures, part.captures_error], "unsplit": [unsplit.captures,
                                       unsplit.captures_error], "difference": diff, "sigma": sigma,
                                       "cpu": [split.cpu_time, unsplit.cpu_time]}
     if ok:
-        # The efficiency: the inverse of (relative variance x CPU time), split over unsplit, over the whole
-        # window (the split run's CPU time is spent over twice the unsplit one's window)
+        # The efficiency: the inverse of (relative variance x CPU time), split over unsplit, each over its own
+        # whole run (relative variance x CPU time hardly depends on the window's length)
         gain = (unsplit.error**2 * unsplit.cpu_time) / (split.error**2 * split.cpu_time)
         result.notes.append(f"Importance splitting at {split.concentration:g} M: {diff:+.1%} ± {sigma:.1%} against "
                             f"the same point without it ({window}); {gain:.1f}× the statistical efficiency "
