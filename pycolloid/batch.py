@@ -130,7 +130,7 @@ def _run_job(job: CaseJob, resume: bool = False, prepared: bool | None = None) -
     whether the run continues.  The solver's wall time, summed over every
     run of the case, is kept in the case folder beside the scene.
     """
-    from pycolloid.run import RunInterrupted, run_case
+    from pycolloid.run import run_case
 
     started = time.perf_counter()
     spent = job.case_dir / WALL_RECORD
@@ -141,15 +141,10 @@ def _run_job(job: CaseJob, resume: bool = False, prepared: bool | None = None) -
             with contextlib.suppress(OSError, ValueError, KeyError):
                 before = float(json.loads(spent.read_text(encoding="utf-8"))["wall_time"])
         run_started = time.perf_counter()
-        ran = math.nan
         try:
             result = run_case(job.case_dir, np=1, progress=False, resume=continues, force=not continues)
-            ran = result.wall_time
-        except RunInterrupted as stop:
-            ran = stop.result.wall_time
-            raise
         finally:  # stopped or failed too (a batch's Ctrl-C stops its solvers): a resumed run adds to it
-            ran = time.perf_counter() - run_started if math.isnan(ran) else ran
+            ran = time.perf_counter() - run_started
             spent.write_text(json.dumps({"wall_time": before + ran}) + "\n", encoding="utf-8")
         wall = before + ran
     except Exception as exc:  # noqa: BLE001 -- reported per case; the other cases go on

@@ -813,10 +813,8 @@ def solver_cpu_times(case_dir: str | os.PathLike[str]) -> tuple[np.ndarray, np.n
         return np.zeros(0), np.zeros(0)
     pairs = np.array(_STEP_TIMES.findall(text), dtype=float).reshape(-1, 2)
     cpu = pairs[:, 1]
-    restarts = np.flatnonzero(np.diff(cpu) < 0) + 1
-    carried = np.zeros_like(cpu)
-    for i in restarts:
-        carried[i:] += cpu[i - 1]
+    # At each restart (ExecutionTime falls) the runs before it carry their last value on
+    carried = np.cumsum(np.concatenate([[0.0], np.where(np.diff(cpu) < 0, cpu[:-1], 0.0)]))[: len(cpu)]
     return pairs[:, 0], cpu + carried
 
 

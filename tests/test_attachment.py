@@ -141,37 +141,34 @@ def test_the_splitting_check_runs_the_start_of_the_window_without_splitting() ->
         attachment.unsplit_point(split, split.window + 30.0)
 
 
+def _study_with(tmp_path: Path, key: str, value: str) -> Path:
+    """studies/attachment.toml with the line of `key` set to `value` (TOML), its scene path made absolute."""
+    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
+    line = next(ln for ln in text.splitlines() if ln.startswith(key))
+    bad = tmp_path / "attachment.toml"
+    bad.write_text(text.replace(line, f"{key} = {value}").replace(
+        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    return bad
+
+
 @pytest.mark.parametrize("window", [-30.0, 45.0, "long"])
 def test_a_bad_check_window_is_refused_naming_the_key(tmp_path: Path, window: object) -> None:
-    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
-    line = next(ln for ln in text.splitlines() if ln.startswith("splitting_check_window"))
-    value = f'"{window}"' if isinstance(window, str) else repr(window)
-    bad = tmp_path / "attachment.toml"
-    bad.write_text(text.replace(line, f"splitting_check_window = {value}").replace(
-        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    bad = _study_with(tmp_path, "splitting_check_window", f'"{window}"' if isinstance(window, str) else repr(window))
     with pytest.raises(attachment.PycolloidError, match="attachment.splitting_check_window.*accepted"):
         attachment.settings(full=True, path=bad)
 
 
 @pytest.mark.parametrize("table", [0.25, {"0.03": -1.0}, {"low": 0.25}])
 def test_a_bad_variance_table_is_refused_naming_the_key(tmp_path: Path, table: object) -> None:
-    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
-    line = next(ln for ln in text.splitlines() if ln.startswith("splitting_variance"))
     value = repr(table) if not isinstance(table, dict) else "{ " + ", ".join(f'"{k}" = {v}' for k, v in table.items()) + " }"
-    bad = tmp_path / "attachment.toml"
-    bad.write_text(text.replace(line, f"splitting_variance = {value}").replace(
-        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    bad = _study_with(tmp_path, "splitting_variance", value)
     with pytest.raises(attachment.PycolloidError, match="attachment.splitting_variance.*accepted"):
         attachment.settings(full=True, path=bad)
 
 
 @pytest.mark.parametrize("value", [0.0, 0.042, 0.1])
 def test_a_favourable_error_that_leaves_alpha_nothing_is_refused(tmp_path: Path, value: float) -> None:
-    text = attachment.STUDY_FILE.read_text(encoding="utf-8")
-    line = next(ln for ln in text.splitlines() if ln.startswith("favourable_error"))
-    bad = tmp_path / "attachment.toml"
-    bad.write_text(text.replace(line, f"favourable_error = {value}").replace(
-        "../cases/", str(attachment.STUDY_FILE.parent.parent / "cases") + "/"), encoding="utf-8")
+    bad = _study_with(tmp_path, "favourable_error", repr(value))
     with pytest.raises(attachment.PycolloidError, match="attachment.favourable_error.*accepted.*target_error"):
         attachment.settings(full=True, path=bad)
 

@@ -628,9 +628,9 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         p.cpu_time = solver_cpu_time(j.case_dir)
         if key != "plain":
             measure(p, j.case_dir)  # the unsplit point too: its bottom wall
-    split_part = None  # the split run over the unsplit one's stretch of time
-    if split is not None and unsplit is not None and split.ok:
-        split_part = replace(split, end=unsplit.end)
+    # The split run over the unsplit one's stretch of time (not ok, "not measured", if the split run failed)
+    split_part = replace(split, end=unsplit.end, ok=False) if split is not None and unsplit is not None else None
+    if split is not None and split_part is not None and split.ok:
         measure(split_part, jobs[split.name][1].case_dir)
     plains: dict[str, Point] = {}
     if plain is not None:
