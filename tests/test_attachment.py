@@ -126,8 +126,9 @@ def test_the_splitting_check_runs_the_start_of_the_window_without_splitting() ->
     split = next(p for p in attachment.plan(s) if p.wall == "bottom" and math.isclose(p.concentration, s.splitting_check))
     assert split.scene.physics.splitting and s.variance_share(split.concentration) < 1
     assert 0 < s.splitting_check_window < split.window
+    pair = 2 * s.write_interval  # the first half is rounded down to whole pairs of the split run's writes
     for window, end in ((s.splitting_check_window, split.t0 + s.splitting_check_window),
-                        (0.0, 0.5 * (split.t0 + split.end))):  # 0: the first half
+                        (0.0, split.t0 + pair * math.floor(split.window / (2 * pair)))):  # 0: the first half
         unsplit = attachment.unsplit_point(split, window)
         assert not unsplit.scene.physics.splitting and unsplit.t0 == split.t0
         assert unsplit.end == pytest.approx(end) and unsplit.scene.run.end_time == unsplit.end
@@ -166,7 +167,7 @@ def test_a_bad_variance_table_is_refused_naming_the_key(tmp_path: Path, table: o
         attachment.settings(full=True, path=bad)
 
 
-@pytest.mark.parametrize("value", [0.0, 0.042, 0.1])
+@pytest.mark.parametrize("value", [0.0, 0.043, 0.1])
 def test_a_favourable_error_that_leaves_alpha_nothing_is_refused(tmp_path: Path, value: float) -> None:
     bad = _study_with(tmp_path, "favourable_error", repr(value))
     with pytest.raises(attachment.PycolloidError, match="attachment.favourable_error.*accepted.*target_error"):

@@ -82,6 +82,27 @@ def test_free_diffusion_msd_is_2Dt(solver: Path, tmp_path: Path, dt: float, seed
     assert abs(np.mean(times[-1].positions - times[1].positions)) < 0.05 * math.sqrt(2 * D_INF * 80 * dt)
 
 
+def test_one_kick_is_a_standard_normal_draw_out_to_its_tails(solver: Path, tmp_path: Path) -> None:
+    """One overdamped step (dt = 1e-3 s >> tau_p) moves each of 32,768 free spheres by one draw of the
+    ziggurat normal generator (splitMixRandom) times sqrt(2 D dt): the 98,304 draws pass a Kolmogorov-Smirnov
+    test against N(0, 1), have its variance and fourth moment within 4 standard errors, and its share beyond
+    3 and beyond R = 3.654, the ziggurat's tail (drawn by a method of its own), within 4 Poisson errors."""
+    from scipy import stats
+
+    dt = 1e-3
+    times = run(free_scene(dt, 2, 1, n_side=32, seed=21), tmp_path / "kick")
+    xi = ((times[2].positions - times[1].positions) / math.sqrt(2 * D_INF * dt)).ravel()
+    assert xi.size == 3 * 32**3
+    assert stats.kstest(xi, "norm").pvalue > 1e-3
+    n = xi.size
+    assert abs(np.mean(xi**2) - 1) < 4 * math.sqrt(2 / n)
+    assert abs(np.mean(xi**4) - 3) < 4 * math.sqrt(96 / n)  # var(x^4) = 105 - 9
+    for beyond in (3.0, 3.6541528853610088):
+        expected = n * 2 * stats.norm.sf(beyond)
+        count = np.count_nonzero(np.abs(xi) > beyond)
+        assert abs(count - expected) < 4 * math.sqrt(expected), f"|xi| > {beyond}: {count}, {expected:.1f} expected"
+
+
 def test_inertial_limit_equipartition_and_ornstein_uhlenbeck(solver: Path, tmp_path: Path) -> None:
     """dt = tau_p/20 (4096 spheres): after 5 tau_p, <u^2> = k_B T/m (times the scheme's own stationary
     factor 2/((2 + c)(1 + c)^2) = 0.885, c = dt/tau_p, for the velocity written after the drag update;

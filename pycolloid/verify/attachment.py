@@ -519,14 +519,15 @@ def plan(s: Settings) -> list[Point]:
 
 def unsplit_point(split: Point, window: float = 0.0) -> Point:
     """The same point without importance splitting over the first `window` seconds of its window (0: the first
-    half; written twice as often, so that it has halves of its own): compared with the split run over the same
-    stretch of time."""
+    half, down to whole pairs of its writes, so that the split run's halves of it fall on writes; written twice
+    as often, so that it has halves of its own): compared with the split run over the same stretch of time."""
     import copy
 
     data = copy.deepcopy(split.data)
     for key in SPLITTING_KEYS:
         data["physics"].pop(key, None)
-    end = split.t0 + window if window else 0.5 * (split.t0 + split.end)
+    pair = 2 * float(data["run"]["write_interval"])
+    end = split.t0 + (window or pair * math.floor(0.5 * split.window / pair + 1e-9))
     if end > split.end + 1e-9:
         raise PycolloidError(f"attachment.splitting_check_window = {window:g} s: longer than the split point's "
                              f"window ({split.window:g} s); accepted: at most that")

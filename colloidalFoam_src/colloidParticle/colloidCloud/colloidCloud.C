@@ -19,12 +19,9 @@ namespace
     }
 
     //- splitmix64 finaliser: decorrelates seeds that differ by little
-    std::uint64_t mix(std::uint64_t z)
+    std::uint64_t mix(const std::uint64_t z)
     {
-        z += 0x9e3779b97f4a7c15ULL;
-        z = (z ^ (z >> 30))*0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27))*0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
+        return Foam::splitMixRandom::mix(z);
     }
 
     //- Purposes of the per-step random generators
@@ -275,7 +272,7 @@ std::uint64_t Foam::colloidCloud::identityHash
 }
 
 
-Foam::Random Foam::colloidCloud::particleRandom
+Foam::splitMixRandom Foam::colloidCloud::particleRandom
 (
     const label origProc,
     const label origId,
@@ -285,7 +282,7 @@ Foam::Random Foam::colloidCloud::particleRandom
 ) const
 {
     const std::uint64_t h = identityHash(purpose, origProc, origId, branch);
-    return Random(label(mix(h ^ std::uint64_t(subStep)) >> 33));
+    return splitMixRandom(mix(h ^ std::uint64_t(subStep)));
 }
 
 
@@ -304,7 +301,7 @@ Foam::label Foam::colloidCloud::copyBranch
 }
 
 
-Foam::Random Foam::colloidCloud::rouletteRandom
+Foam::splitMixRandom Foam::colloidCloud::rouletteRandom
 (
     const colloidParticle& p,
     const label subStep

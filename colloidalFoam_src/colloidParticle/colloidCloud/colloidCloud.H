@@ -331,14 +331,14 @@ public:
             }
 
             //- The generator of a particle's Brownian draws in sub-step
-            //  subStep of this time step: seeded, as stepRandom, from a
+            //  subStep of this time step (a splitMixRandom): seeded from a
             //  hash of seed, the time-step index, and the particle's
             //  (origProc, origId), branch (a copy's of importance splitting;
             //  0 leaves the hash of an original particle as it was) and
             //  sub-step (see brownianMotion)
             //  (purpose: another stream of draws per sub-step, the
             //  roulette's)
-            Random particleRandom
+            splitMixRandom particleRandom
             (
                 const label origProc,
                 const label origId,
@@ -357,7 +357,7 @@ public:
             ) const;
             //- The generator of a particle's Russian roulette after sub-step
             //  subStep of this time step
-            Random rouletteRandom
+            splitMixRandom rouletteRandom
             (
                 const colloidParticle& p,
                 const label subStep

@@ -305,7 +305,7 @@ void Foam::colloidParticle::brownianKick
     const wallHydrodynamicsModel::corrections& lambda = wall.lambda;
     const vector& n = wall.n;
 
-    Random rnd
+    splitMixRandom rnd
     (
         cloud.particleRandom(origProc(), origId(), branch_, subStep_)
     );
@@ -487,11 +487,11 @@ bool Foam::colloidParticle::bridgeCaptures
         return false;
     }
     // Its own stream: the kicks' draws are unchanged by the test
-    Random rnd
+    splitMixRandom rnd
     (
         cloud.particleRandom(origProc(), origId(), branch_, -1 - subStep_)
     );
-    return rnd.sample01<scalar>() < std::exp(-exponent);
+    return rnd.sample01() < std::exp(-exponent);
 }
 
 
@@ -507,8 +507,8 @@ bool Foam::colloidParticle::split(colloidCloud& cloud)
         // would otherwise be split and culled at every crossing, which adds
         // to the spread of the weights and nothing to the mean
         const scalar gain = splitting.gain(level_ - now);
-        Random rnd(cloud.rouletteRandom(*this, subStep_));
-        if (rnd.sample01<scalar>()*gain >= 1)
+        splitMixRandom rnd(cloud.rouletteRandom(*this, subStep_));
+        if (rnd.sample01()*gain >= 1)
         {
             cloud.countCulled();
             return false;

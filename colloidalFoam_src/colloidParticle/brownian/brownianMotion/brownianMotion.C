@@ -24,7 +24,7 @@ Foam::brownianMotion::brownianMotion
 
 Foam::vector Foam::brownianMotion::force
 (
-    Random& rnd,
+    splitMixRandom& rnd,
     const scalar zeta,
     const scalar dt,
     const vector& n,
@@ -38,9 +38,9 @@ Foam::vector Foam::brownianMotion::force
     }
 
     vector xi;
-    xi.x() = rnd.GaussNormal<scalar>();
-    xi.y() = rnd.GaussNormal<scalar>();
-    xi.z() = rnd.GaussNormal<scalar>();
+    xi.x() = rnd.GaussNormal();
+    xi.y() = rnd.GaussNormal();
+    xi.z() = rnd.GaussNormal();
 
     const scalar amplitude = Foam::sqrt(2*kT_*zeta/dt);
     if (lambdaPerp == 1 && lambdaPar == 1)

@@ -24,7 +24,7 @@ Description
     many steps to <u^2> = k_B T/m, the Ornstein-Uhlenbeck process the
     scheme converges to).
 
-    Random numbers: one OpenFOAM Random per particle and sub-step, seeded
+    Random numbers: one splitMixRandom per particle and sub-step, seeded
     from a hash of `seed`, the time-step index, the particle's
     (origProc, origId) and its sub-step in the step (colloidCloud): a run
     is reproducible, independent of the decomposition and of the particle
@@ -39,7 +39,7 @@ SourceFiles
 #define brownianMotion_H
 
 #include "dictionary.H"
-#include "Random.H"
+#include "splitMixRandom.H"
 #include "vector.H"
 
 namespace Foam
@@ -89,7 +89,7 @@ public:
         //  tangential zeta lambdaPar
         vector force
         (
-            Random& rnd,
+            splitMixRandom& rnd,
             const scalar zeta,
             const scalar dt,
             const vector& n,
