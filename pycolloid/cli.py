@@ -266,8 +266,8 @@ def verify(experiments: tuple[str, ...], full: bool, out_dir: Path, n_procs: int
 
     EXPERIMENTS: any of wall_collision, particle_collision, drag, capture,
     microchannel, deposition (physics.md, Verification cases), wall_hydrodynamics,
-    leveque, studies; default: all.  Exit code 1 when a
-    required check fails.
+    leveque, studies, attachment (docs/attachment.md), deposition_long; default:
+    all.  Exit code 1 when a required check fails.
     """
     from pycolloid.verify import run_experiments
 
