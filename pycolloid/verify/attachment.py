@@ -613,7 +613,8 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     unsplit = unsplit_point(split, s.splitting_check_window) if split is not None else None
     if unsplit is not None:
         jobs["unsplit"] = (unsplit, CaseJob(f"unsplit_{unsplit.name}", unsplit.data, root / f"unsplit_{unsplit.name}"))
-    # The longest first (steps, weighted by the expected cost of a barrier): the cores stay busy to the end
+    # The longest first (in steps: the split points, whose cost dominates, have the longest windows), so that
+    # the cores stay busy to the end
     order = sorted((j for _, j in jobs.values()), key=lambda j: -float(j.scene["run"]["end_time"]) / float(
         j.scene["run"]["dt"]))
     cases_started = time.perf_counter()
@@ -630,9 +631,11 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
         if key != "plain":
             measure(p, j.case_dir)  # the unsplit point too: its bottom wall
     # The split run over the unsplit one's stretch of time (not ok, "not measured", if the split run failed)
-    split_part = replace(split, end=unsplit.end, ok=False) if split is not None and unsplit is not None else None
-    if split is not None and split_part is not None and split.ok:
-        measure(split_part, jobs[split.name][1].case_dir)
+    split_part = None
+    if split is not None and unsplit is not None:
+        split_part = replace(split, end=unsplit.end, ok=False)
+        if split.ok:
+            measure(split_part, jobs[split.name][1].case_dir)
     plains: dict[str, Point] = {}
     if plain is not None:
         plains = {w: replace(plain, wall=w) for w in WALLS}
@@ -645,7 +648,7 @@ def run(out_dir: str | Path, full: bool = False, workers: int | None = None, say
     _costs(result, points, list(plains.values())[:1] + ([unsplit] if unsplit is not None else []))
     if plains:
         _unbiased(result, fav, plains)
-    if split is not None and unsplit is not None and split_part is not None:
+    if split is not None and unsplit is not None and split_part is not None:  # (the first two: for the types)
         _split_unbiased(result, split, split_part, unsplit)
     else:
         result.notes.append("The quick variant has no plain run; the full one compares the accelerated set-up "
